@@ -41,6 +41,7 @@ from .bezier import (
     parabolic_blend_corners,
 )
 from .blend import CircularBlend
+from .bounds import bound
 from .calculus import (
     angular_velocity,
     at_instant,
@@ -118,6 +119,7 @@ __all__ = [
     "lambdify_quaternion",
     "naive_chain_rule",
     "UniformPoints",
+    "bound",
     "bezier",
     "cubic_bezier",
     "lin",

@@ -15,6 +15,11 @@ of 5·10⁻¹⁰ on terms of size 1 is not.  A callable's scale is 1 unless
 ``scale=`` gives another callable.  Non-finite values, complex values and a
 callable that does not return one value per sample fail (with their count) or
 raise ``TypeError``.  A witness is evidence, never proof.
+
+The printed verdict shows the largest share of the tolerance used, as the bound
+``max error / tolerance < 0.1`` (:data:`WITNESS_MARGIN`): the same on every
+machine, where the error itself differs in its last digits.  ``max_error``
+and ``ratio`` keep the measured values.
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ import numpy as np
 import sympy
 from sympy.algebras.quaternion import Quaternion
 
+from .. import bounds
 from ..algebra import components
 from .proof import _flatten
 
@@ -43,6 +49,7 @@ __all__ = [
     "WITNESS_RTOL",
     "WITNESS_ATOL",
     "WITNESS_TOLERANCE",
+    "WITNESS_MARGIN",
 ]
 
 #: Relative tolerance of :func:`witness`: about 4500 units in the last place of the terms' size.
@@ -51,6 +58,10 @@ WITNESS_RTOL = 1e-12
 WITNESS_ATOL = 1e-13
 #: The old name of the absolute floor (``tolerance=`` sets it).
 WITNESS_TOLERANCE = WITNESS_ATOL
+#: A witness prints ``max error / tolerance < 0.1`` (:func:`quatsym.bounds.bound`), not the error's
+#: machine-dependent digits; a larger share of the tolerance prints ``NOT below 0.1``, which fails
+#: ``quatsym verify`` (choose a tolerance with a margin of 10 over the noise).
+WITNESS_MARGIN = 0.1
 
 
 class Sampler:
@@ -207,6 +218,8 @@ class Witness:
     nonfinite: int = 0
     complex_values: int = 0
     scale_rule: str = "Σ|terms|"
+    #: max over the samples of error / (rtol · scale + tolerance), printed as a bound (:data:`WITNESS_MARGIN`).
+    ratio: float = 0.0
 
     @property
     def holds(self) -> bool:
@@ -223,8 +236,8 @@ class Witness:
         lines = [
             f"{status}: {self.claim}",
             f"  {where}, seed {self.seed}: " + "; ".join(self.samplers),
-            f"  max error {self.max_error:.1e}; tolerance {self.rtol:.0e}·scale + {self.tolerance:.0e}, "
-            f"scale = {self.scale_rule}",
+            f"  max error / tolerance {bounds.bound(self.ratio, WITNESS_MARGIN)}; "
+            f"tolerance {self.rtol:.0e}·scale + {self.tolerance:.0e}, scale = {self.scale_rule}",
         ]
         if self.nonfinite:
             lines.append(f"  {self.nonfinite} of {total} samples are not finite (NaN or inf)")
@@ -341,7 +354,7 @@ def witness(
     >>> witness(sympy.sin(t)**2 + sympy.cos(t)**2 - 1, {t: Uniform(-10, 10)}, claim='sin² + cos² = 1')
     WITNESSED: sin² + cos² = 1
       1003 samples (1000 random), seed 0: t ~ uniform in [-10, 10] (+3 special points)
-      max error 2.2e-16; tolerance 1e-12·scale + 1e-13, scale = Σ|terms|
+      max error / tolerance < 0.1; tolerance 1e-12·scale + 1e-13, scale = Σ|terms|
     >>> bool(witness(sympy.sin(t) - t, {t: Uniform(-1, 1)}))
     False
     >>> bool(witness((t + 1)**2 - t**2 - 2*t - 1, {t: Uniform(1e6, 1e7)}))  # cancellation of terms ~1e14
@@ -394,11 +407,12 @@ def witness(
         bound = rtol * scales.real + tolerance
         complex_rows = finite & np.any(imag > bound, axis=1)
         within = bool(np.all(err[finite] <= np.broadcast_to(bound, err.shape)[finite]))
+        ratio = float(np.max(np.where(err > 0, err / bound, 0.0)[finite])) if finite.any() and err.size else 0.0
     max_error = float(np.max(err[finite])) if finite.any() and err.size else 0.0
     if not finite.all():
-        max_error = float("nan")
+        max_error = ratio = float("nan")
     return Witness(claim or "expression ≡ 0", n, seed, float(tolerance), max_error, descr, float(rtol),
-                   n_special, within, int((~finite).sum()), int(complex_rows.sum()), rule)
+                   n_special, within, int((~finite).sum()), int(complex_rows.sum()), rule, ratio)
 
 
 def _slot_name(slot: Any) -> str:
