@@ -29,6 +29,7 @@ from quatsym.tools.book import (
     api_page,
     book_order,
     build_book,
+    cell_anchor,
     fold_parts,
     index_entries,
     index_page,
@@ -121,12 +122,14 @@ def test_status_of_many_problems_stays_one_line(tmp_path):
         tmp_path / "00_a.ipynb",
         executed=v4.new_notebook(),
         mismatched=list(range(9)),
-        stored=["code cell 3 was never executed", "code cell 3 has no stored output"],
+        stored=["code cell 4 of 9 was never executed", "code cell 4 of 9 has no stored output"],
+        labels={i: f"code cell {i + 1} of 9" for i in range(9)},
     )
     (entry,) = index_entries([report])
     assert entry.status == (
-        "FAILED (output differs from the stored output in cell(s) 0, 1, 2, 3, 4, … (9 in all); "
-        "stored notebook: code cell 3 was never executed (and 1 more); outputs of this run)"
+        "FAILED (output differs from the stored output in code cell 1 of 9, code cell 2 of 9, code cell 3 of 9, "
+        "code cell 4 of 9, code cell 5 of 9, … (9 in all); "
+        "stored notebook: code cell 4 of 9 was never executed (and 1 more); outputs of this run)"
     )
 
 
@@ -134,13 +137,14 @@ def test_status_agrees_with_the_reports_pass_rule(tmp_path):
     """A page is "verified" exactly when verify passed the notebook (NotebookReport.ok)."""
     nb = v4.new_notebook()
     reports = [
-        NotebookReport(tmp_path / "00_a.ipynb", executed=nb, never_executed=[0, 2]),
+        NotebookReport(tmp_path / "00_a.ipynb", executed=nb, never_executed=[0, 2],
+                       labels={0: "code cell 1 of 3", 2: "code cell 3 of 3"}),
         NotebookReport(tmp_path / "01_b.ipynb", executed=nb, verdicts={"witness_failed": 1}),
         NotebookReport(tmp_path / "02_c.ipynb", executed=nb),
     ]
     entries = index_entries(reports)
     assert [e.ok for e in entries] == [r.ok for r in reports] == [False, False, True]
-    assert "code cell(s) 0, 2 never executed" in entries[0].status
+    assert "code cell 1 of 3, code cell 3 of 3 never executed" in entries[0].status
 
 
 def test_index_entries_rejects_bad_reports(tmp_path):
@@ -241,6 +245,24 @@ def test_prepare_notebook_banner_only_when_not_verified(tmp_path):
     assert flagged.cells[0].source.startswith("```{admonition} Not verified in this run\n")
     assert "1 witness\\(es\\) FAILED" in flagged.cells[0].source
     assert "tags" not in nb.cells[5].metadata  # the report's notebook is not changed
+
+
+def test_banner_links_to_the_cells_it_names_which_get_anchors(tmp_path):
+    nb = worked_solution()
+    code = [i for i, c in enumerate(nb.cells) if c.cell_type == "code"]
+    labels = {i: f"code cell {k} of {len(code)}" for k, i in enumerate(code, 1)}
+    bad = NotebookReport(tmp_path / "02_b.ipynb", executed=nb, mismatched=[code[1]], labels=labels,
+                         failing={code[-1]: ["NOT PROVEN"]}, verdicts={"not_proven": 1})
+    (entry,) = index_entries([bad])
+    assert f"in code cell 2 of {len(code)}" in entry.status
+    assert f"code cell {len(code)} of {len(code)} printed NOT PROVEN" in entry.status
+    page = prepare_notebook(bad, entry)
+    assert len(page.cells) == len(nb.cells) + 3  # the banner and two anchors
+    first, last = cell_anchor("02_b.ipynb", labels[code[1]]), cell_anchor("02_b.ipynb", labels[code[-1]])
+    assert f"{{ref}}`code cell 2 of {len(code)} <{first}>`" in page.cells[0].source
+    for anchor, cell in ((first, nb.cells[code[1]]), (last, nb.cells[code[-1]])):
+        k = next(j for j, c in enumerate(page.cells) if c.source == f"({anchor})=")
+        assert page.cells[k + 1].source == cell.source  # the anchor stands right before its cell
 
 
 def test_index_page_lines_count_and_toctree():
@@ -353,7 +375,8 @@ def small_book(tmp_path_factory):
     nbformat.write(run, nbs / "02_stored.ipynb")
     reports = [
         NotebookReport(nbs / "01_small.ipynb", cells=2, matched=2, executed=run),
-        NotebookReport(nbs / "02_stored.ipynb", error="DeadKernelError: kernel died"),
+        NotebookReport(nbs / "02_stored.ipynb", error="DeadKernelError: kernel died", error_cell=5,
+                       labels={3: "code cell 1 of 2", 5: "code cell 2 of 2"}),
     ]
     return build_book(reports, root / "book", api=False)  # the API page is tested on the real book
 
@@ -392,6 +415,17 @@ def test_small_book_banner_on_the_failed_page_only(small_book):
     assert "DeadKernelError: kernel died" in banner.get_text() and "stored outputs shown" in banner.get_text()
     verified = (out / "01_small.html").read_text(encoding="utf-8")
     assert "quatsym-not-verified" not in verified
+
+
+def test_small_book_banner_links_to_the_cell_it_names(small_book):
+    """The banner's "code cell 2 of 2" is a link to an anchor right before that cell (the figure cell)."""
+    page = BeautifulSoup((small_book.parent / "02_stored.html").read_text(encoding="utf-8"), "html.parser")
+    link = page.select_one(".quatsym-not-verified a.reference")
+    assert link is not None and link.get_text() == "code cell 2 of 2", page.select_one(".quatsym-not-verified")
+    target = page.find(id=link["href"].lstrip("#"))
+    assert target is not None and link["href"].startswith("#")
+    cell = target if "cell" in (target.get("class") or []) else target.find_next("div", class_="cell")
+    assert "%matplotlib inline" in cell.get_text()
 
 
 def test_small_book_folds_solution_and_checks_code(small_book):

@@ -101,15 +101,68 @@ def test_jobs_must_be_a_positive_number(capsys):
     assert "argument -j/--jobs: expected at least 1 notebook at a time, got 0" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("value", ["0", "-5"])
+def test_timeout_must_be_a_positive_number(value, capsys):
+    for command in ("verify", "execute"):
+        with pytest.raises(SystemExit) as exit_:
+            cli.main([command, "--timeout", value, "x.ipynb"])
+        assert exit_.value.code == 2
+        assert f"argument --timeout: expected at least 1 second per cell, got {value}" in capsys.readouterr().err
+
+
+def test_verify_without_arguments_outside_a_clone_says_what_to_pass(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["verify"]) == 2
+    line = _one_line(capsys.readouterr().err)
+    assert line == ("quatsym verify: no notebooks/ folder here (the default, in a clone of quatsym); "
+                    "pass the notebooks or folders to check: quatsym verify PATH ...")
+
+
+@pytest.mark.parametrize("args", [[], ["verify"], ["execute"]])
+def test_help_is_plain_text_and_states_the_pass_rule(args, capsys):
+    with pytest.raises(SystemExit):
+        cli.main([*args, "--help"])
+    text = capsys.readouterr().out
+    assert "``" not in text and ":func:" not in text and ":class:" not in text and ":data:" not in text
+    if args == ["verify"]:
+        flat = " ".join(text.split())
+        assert cli.PASS_RULE in flat
+        assert "NOT PROVEN" in flat and "shows-failure" in flat
+
+
+def test_a_failing_verdict_names_the_cell_that_printed_it(tmp_path, capsys):
+    nb = notebook("import quatsym as qs, sympy as sp\nx = sp.Symbol('x')", "qs.prove_zero(x, claim='x = 0')")
+    path = tmp_path / "false.ipynb"
+    nbformat.write(runner.execute(nb, cwd=tmp_path), path)
+    assert cli.main(["verify", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert "    code cell 2 of 2 `qs.prove_zero(x, claim='x = 0')`: printed NOT PROVEN\n" in out
+    assert "claims 0 proven, 1 not proven" in out
+    nb.cells[1].metadata["tags"] = [runner.SHOWS_FAILURE]
+    nbformat.write(runner.execute(nb, cwd=tmp_path), path)
+    assert cli.main(["verify", str(path)]) == 0
+    assert "1 shown failing on purpose)" in capsys.readouterr().out
+
+
+def test_a_notebook_in_another_language_is_refused_with_its_kernel(tmp_path, capsys):
+    nb = stored(notebook("cat('hi')"), "hi\n")
+    nb.metadata["kernelspec"] = {"name": "ir", "display_name": "R", "language": "R"}
+    path = tmp_path / "r.ipynb"
+    nbformat.write(nb, path)
+    assert cli.main(["verify", str(path)]) == 1
+    assert ("    error: not run: its kernel is 'ir' (R), not Python (quatsym runs Python notebooks only)\n"
+            in capsys.readouterr().out)
+
+
 def test_verify_passes_with_a_summary_and_no_status_line_off_a_terminal(executed, capsys):
     assert cli.main(["verify", str(executed.parent)]) == 0
     captured = capsys.readouterr()
     lines = captured.out.splitlines()
-    assert lines[0] == "quatsym verify: 1 notebook(s), 1 at a time"
+    assert lines[0] == "quatsym verify: 1 notebook, 1 at a time"
     assert lines[1].startswith("[1/1] 01_demo.ipynb ... ok (") and lines[1].endswith(
-        "s; 4/4 cells match; 1 proven, 0 witnessed)"
+        "s; 4 of 4 code cells match; 1 proven, 0 witnessed)"
     )
-    assert lines[-1].startswith("summary: 1 notebooks run, 1 passed, 0 failed; cells 4 matched, 0 differed; ")
+    assert lines[-1].startswith("summary: 1 notebook run, 1 passed, 0 failed; code cells 4 matched, 0 differed; ")
     assert captured.err == ""  # capsys is not a terminal: no progress line
 
 
@@ -129,7 +182,7 @@ def test_partly_executed_notebook_names_the_cells(executed, tmp_path, capsys):
     nbformat.write(nb, path)
     assert cli.main(["verify", "--sanitize", str(executed.parent / "sanitize.cfg"), str(path)]) == 1
     out = capsys.readouterr().out
-    assert f"    code cell(s) 4 never executed: run `quatsym execute {path}` first\n" in out
+    assert f"    code cell 5 of 5 never executed: run `quatsym execute {path}` first\n" in out
 
 
 def test_failure_names_the_cell_and_shows_the_error_without_colours(tmp_path, capsys):
@@ -138,8 +191,8 @@ def test_failure_names_the_cell_and_shows_the_error_without_colours(tmp_path, ca
     assert cli.main(["verify", str(path)]) == 1
     out = capsys.readouterr().out
     assert "\x1b" not in out
-    assert "1/1 cells match before the error" in out
-    assert "    error in cell 1 `# the check`: AssertionError: x is not 2\n" in out
+    assert "1 of 1 code cell matches before the error" in out
+    assert "    error in code cell 2 of 2 `# the check`: AssertionError: x is not 2\n" in out
     assert "      ----> 2 assert x == 2, 'x is not 2'\n" in out
 
 
@@ -151,7 +204,7 @@ def test_stale_output_is_shown_as_a_diff(executed, tmp_path, capsys):
     assert cli.main(["verify", "--sanitize", str(executed.parent / "sanitize.cfg"), str(path)]) == 1
     out = capsys.readouterr().out
     assert (
-        "    cell 2 `print(hex(id(x)))`: output differs from the stored output\n"
+        "    code cell 3 of 4 `print(hex(id(x)))`: output differs from the stored output\n"
         "      --- stored\n      +++ this run\n      @@ -1 +1 @@\n      -stale text\n      +ADDR\n"
     ) in out
 
@@ -165,11 +218,13 @@ def test_many_differing_cells_are_cut_after_a_few_diffs(tmp_path):
         mismatched=cells,
         diffs={i: "-a\n+b" for i in cells},
         first_lines={i: f"cell_{i}()" for i in cells},
+        labels={i: f"code cell {i + 1} of 40" for i in range(40)},
         verdicts={},
     )
     lines = cli.report_lines(1, 1, report)
     assert sum("output differs" in line for line in lines) == cli.MAX_DIFFS
-    assert lines[-1] == f"    … and 3 more cells differ: {', '.join(map(str, cells[-3:]))}"
+    assert lines[1] == "    code cell 11 of 40 `cell_10()`: output differs from the stored output"
+    assert lines[-1] == "    … and 3 more cells differ: code cell 16 of 40, code cell 17 of 40, code cell 18 of 40"
 
 
 def test_execute_stores_outputs_and_leaves_a_failing_notebook_alone(tmp_path, capsys):
@@ -179,8 +234,9 @@ def test_execute_stores_outputs_and_leaves_a_failing_notebook_alone(tmp_path, ca
     before = bad.read_text()
     assert cli.main(["execute", str(good), str(bad)]) == 1
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith(f"{good}: executed in ") and out[0].endswith(" s (1 code cells), outputs stored")
-    assert out[1] == f"{bad}: FAILED, file left unchanged; error in cell 1 `1 / x`: ZeroDivisionError: division by zero"
+    assert out[0].startswith(f"{good}: executed in ") and out[0].endswith(" s (1 code cell), outputs stored")
+    assert out[1] == (f"{bad}: FAILED, file left unchanged; error in code cell 2 of 2 `1 / x`: "
+                      "ZeroDivisionError: division by zero")
     assert "----> 1 1 / x" in "\n".join(out[2:])
     assert bad.read_text() == before
     assert nbformat.read(good, as_version=4).cells[0].outputs[0]["data"]["text/plain"] == "42"
@@ -199,7 +255,7 @@ def test_parallel_lines_keep_notebook_order(tmp_path, capsys):
     nbformat.write(stored(notebook("print('fast')"), "fast\n"), tmp_path / "01_fast.ipynb")
     assert cli.main(["verify", "-j", "2", str(tmp_path)]) == 0
     out = capsys.readouterr().out
-    assert "2 notebook(s), 2 at a time" in out
+    assert "quatsym verify: 2 notebooks, 2 at a time" in out
     assert out.index("[1/2] 00_slow.ipynb ... ok") < out.index("[2/2] 01_fast.ipynb ... ok")
 
 
@@ -207,10 +263,10 @@ def test_progress_line_on_a_terminal():
     stream = io.StringIO()
     progress = cli.Progress(8, stream=stream, enabled=True, width=200)
     progress.cell(3, "05_circle_cases.ipynb", 12, 40)
-    assert stream.getvalue() == "\r\x1b[K[3/8] 05_circle_cases.ipynb cell 12/40"
+    assert stream.getvalue() == "\r\x1b[K[3/8] 05_circle_cases.ipynb code cell 12 of 40"
     progress.cell(4, "06_circular_blending.ipynb", 3, 44)
     assert stream.getvalue().endswith(
-        "\r\x1b[K[3/8] 05_circle_cases.ipynb cell 12/40 · [4/8] 06_circular_blending.ipynb cell 3/44"
+        "\r\x1b[K[3/8] 05_circle_cases.ipynb code cell 12 of 40 · [4/8] 06_circular_blending.ipynb code cell 3 of 44"
     )
     progress.done(3)
     progress.clear()
@@ -249,5 +305,5 @@ def test_progress_in_a_real_terminal(tmp_path):
     os.close(leader)
     assert proc.wait(timeout=60) == 0
     text = seen.decode()
-    assert "\r\x1b[K[1/1] slow.ipynb cell 2/3" in text and "\r\x1b[K[1/1] slow.ipynb cell 3/3" in text
+    assert "\r\x1b[K[1/1] slow.ipynb code cell 2 of 3" in text and "\r\x1b[K[1/1] slow.ipynb code cell 3 of 3" in text
     assert "[1/1] slow.ipynb ... ok" in text

@@ -20,9 +20,9 @@ def test_stored_problems_flags_unexecuted_missing_and_errors():
     nb = _notebook("1 + 1", "x = 1", "")
     nb.cells[1].execution_count = 1
     problems = runner.stored_problems(nb)
-    assert problems == ["code cell 0 was never executed", "code cell 0 has no stored output"]
+    assert problems == ["code cell 1 of 2 `1 + 1` was never executed", "code cell 1 of 2 `1 + 1` has no stored output"]
     nb.cells[1].outputs = [nbformat.v4.new_output("error", ename="ZeroDivisionError", evalue="", traceback=[])]
-    assert "code cell 1 stores an error (ZeroDivisionError)" in runner.stored_problems(nb)
+    assert "code cell 2 of 2 `x = 1` stores an error (ZeroDivisionError)" in runner.stored_problems(nb)
     nb.cells[1].metadata["tags"] = ["raises-exception"]
     assert not any("stores an error" in p for p in runner.stored_problems(nb))
 
@@ -77,7 +77,7 @@ def test_error_names_the_cell_and_keeps_the_cells_before_it(tmp_path):
     path = tmp_path / "fails.ipynb"
     nbformat.write(nb, path)
     report = runner.check_notebook(path)
-    assert report.error == "cell 1 `import math`: AssertionError: x is not 2"
+    assert report.error == "code cell 2 of 3 `import math`: AssertionError: x is not 2"
     assert report.error_cell == 1 and report.executed is None
     assert "----> 3 assert x == 2, 'x is not 2'" in report.traceback
     assert "\x1b" not in report.traceback + report.error
@@ -100,7 +100,8 @@ def test_stale_output_gets_a_diff_and_the_first_source_line(executed, tmp_path):
     nbformat.write(nb, path)
     sanitizers = runner.load_sanitizers(executed.parent / "sanitize.cfg")
     report = runner.check_notebook(path, sanitizers=sanitizers)
-    assert report.mismatched == [2] and report.first_lines == {2: "print(hex(id(x)))"}
+    assert report.mismatched == [2] and report.first_lines[2] == "print(hex(id(x)))"
+    assert report.where(2) == "code cell 3 of 4 `print(hex(id(x)))`"
     assert report.diffs[2].splitlines()[-2:] == ["-stale text", "+ADDR"]
 
 
@@ -152,3 +153,85 @@ def test_stream_chunks_are_stored_as_one_output(tmp_path):
     nb = _notebook("import sys, time\nprint('a', flush=True)\ntime.sleep(0.2)\nprint('b')\nsys.stdout.flush()")
     outputs = runner.execute(nb, cwd=tmp_path).cells[0].outputs
     assert [(o["output_type"], o["name"], o["text"]) for o in outputs] == [("stream", "stdout", "a\nb\n")]
+
+
+def test_cells_are_numbered_among_the_code_cells_as_a_reader_counts_them(tmp_path):
+    nb = _notebook("x = 1", "", "assert x == 2")
+    nb.cells.insert(0, nbformat.v4.new_markdown_cell("# Title"))
+    path = tmp_path / "numbered.ipynb"
+    nbformat.write(stored(nb, "", "", "", ""), path)
+    report = runner.check_notebook(path)
+    # cell 3 of nb.cells is empty (not executed, not counted): the assert is code cell 2 of 2
+    assert report.labels == {1: "code cell 1 of 2", 3: "code cell 2 of 2"}
+    assert report.error == "code cell 2 of 2 `assert x == 2`: AssertionError"
+    seen = []
+    runner.check_notebook(path, on_cell=lambda p, k, n: seen.append((k, n)))
+    assert seen == [(1, 2), (2, 2)]  # the progress counts the same way
+
+
+def _run_cell(tmp_path, source, tags=()):
+    nb = _notebook(source)
+    nb.cells[0].metadata["tags"] = list(tags)
+    path = tmp_path / "verdict.ipynb"
+    nbformat.write(runner.execute(nb, cwd=tmp_path), path)
+    return runner.check_notebook(path)
+
+
+def test_a_bound_that_does_not_hold_fails_the_notebook_naming_the_cell(tmp_path):
+    report = _run_cell(tmp_path, "import quatsym as qs\nprint('spread', qs.bound(3e-11, 1e-13))")
+    assert report.verdicts["bound_exceeded"] == 1 and not report.ok
+    assert report.failing == {0: ["NOT below"]}
+    assert report.where(0) == "code cell 1 of 1 `import quatsym as qs`"
+    held = _run_cell(tmp_path, "import quatsym as qs\nprint('spread', qs.bound(3e-16, 1e-13))")
+    assert held.ok and held.verdicts["bound_exceeded"] == 0
+
+
+def test_a_failing_witness_names_its_cell(tmp_path):
+    source = ("import quatsym as qs, sympy as sp\nt = sp.Symbol('t', real=True)\n"
+              "qs.witness(sp.sin(t) - t, {t: qs.Uniform(-1, 1)})")
+    report = _run_cell(tmp_path, source)
+    assert report.failing == {0: ["FAILED", "NOT below"]} and not report.ok
+
+
+def test_a_cell_tagged_shows_failure_may_print_a_false_claim(tmp_path):
+    source = "import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\nqs.prove_zero(x, claim='x = 0')"
+    report = _run_cell(tmp_path, source, tags=[runner.SHOWS_FAILURE])
+    assert report.ok, report
+    assert report.shown_failures == 1 and report.verdicts["not_proven"] == 0 and report.failing == {}
+    assert not _run_cell(tmp_path, source).ok  # the same cell untagged fails
+
+
+def test_the_shows_failure_tag_must_be_earned(tmp_path):
+    report = _run_cell(tmp_path, "print('all is well')", tags=[runner.SHOWS_FAILURE])
+    assert report.unearned_tags == [0] and not report.ok
+
+
+def test_a_notebook_in_another_language_is_refused_not_run(tmp_path):
+    nb = stored(_notebook("cat('hello')"), "hello\n")
+    nb.metadata["kernelspec"] = {"name": "ir", "display_name": "R", "language": "R"}
+    path = tmp_path / "r.ipynb"
+    nbformat.write(nb, path)
+    report = runner.check_notebook(path)
+    assert report.error == "not run: its kernel is 'ir' (R), not Python (quatsym runs Python notebooks only)"
+    assert report.cells == 0 and not report.ok
+
+
+def test_a_cell_timeout_names_the_cell_and_the_limit(tmp_path):
+    nb = stored(_notebook("x = 1", "import time\ntime.sleep(30)"), "", "")
+    path = tmp_path / "slow.ipynb"
+    nbformat.write(nb, path)
+    report = runner.check_notebook(path, timeout=2)
+    assert report.error == ("code cell 2 of 2 `import time`: timed out: the cell ran longer than the "
+                            "limit of 2 s per cell (--timeout)")
+    assert report.error_cell == 1 and not report.ok
+
+
+def test_sanitize_cfg_masks_only_addresses_and_timings():
+    """Roundoff is printed as bounds (quatsym.bound), not masked: the one sanitize file stays small."""
+    cfg = Path(__file__).resolve().parents[1] / "notebooks" / "sanitize.cfg"
+    rules = runner.load_sanitizers(cfg)
+    text = "at 0x7f3a, 0.25 s elapsed"
+    for rx, rep in rules:
+        text = rx.sub(rep, text)
+    assert text == "at 0xADDRESS, TIME elapsed" and len(rules) == 2
+    assert all(rx.sub(rep, "max error 8.1e-16") == "max error 8.1e-16" for rx, rep in rules)

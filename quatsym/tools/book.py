@@ -56,6 +56,7 @@ __all__ = [
     "markdown_escape",
     "literal_bars",
     "fold_parts",
+    "cell_anchor",
     "prepare_notebook",
     "index_page",
     "api_page",
@@ -243,23 +244,44 @@ def _notebook_of(report: Any) -> Any:
     return _stored(Path(report.path))
 
 
+def _label(report: Any, i: int) -> str:
+    """Cell ``i`` as the runner names it (``code cell 25 of 40``), for reports made without labels ``cell i``."""
+    return str((getattr(report, "labels", None) or {}).get(i, f"cell {i}"))
+
+
+def _named_cells(report: Any) -> list[int]:
+    """The cells (indices in ``nb.cells``) that the status names, in order, each once."""
+    named = [report.error_cell] if report.error_cell is not None else []
+    named += list(report.mismatched) + list(report.never_executed)
+    named += list(getattr(report, "failing", {}) or {}) + list(getattr(report, "unearned_tags", []) or [])
+    return list(dict.fromkeys(named))
+
+
 def _status(report: Any) -> tuple[str, bool]:
     """``(text, ok)`` of a report, as the index shows it."""
     problems = []
     if report.error:
         problems.append(f"error: {report.error}")
     if report.mismatched:
-        problems.append(f"output differs from the stored output in cell(s) {few(report.mismatched)}")
+        cells = few(_label(report, i) for i in report.mismatched)
+        problems.append(f"output differs from the stored output in {cells}")
     if report.never_executed:
-        problems.append(f"code cell(s) {few(report.never_executed)} never executed")
+        problems.append(f"{few(_label(report, i) for i in report.never_executed)} never executed")
     if report.stored:
         more = f" (and {len(report.stored) - 1} more)" if len(report.stored) > 1 else ""
         problems.append(f"stored notebook: {report.stored[0]}{more}")
     v = report.verdicts or {}
-    if v.get("not_proven"):
+    failing = getattr(report, "failing", None) or {}
+    for i, names in failing.items():
+        problems.append(f"{_label(report, i)} printed {' and '.join(names)}")
+    if not failing and v.get("not_proven"):
         problems.append(f"{v['not_proven']} claim(s) NOT PROVEN")
-    if v.get("witness_failed"):
+    if not failing and v.get("witness_failed"):
         problems.append(f"{v['witness_failed']} witness(es) FAILED")
+    if not failing and v.get("bound_exceeded"):
+        problems.append(f"{v['bound_exceeded']} bound(s) NOT below their limit")
+    for i in getattr(report, "unearned_tags", None) or []:
+        problems.append(f"{_label(report, i)} is tagged shows-failure but printed no failing verdict")
     shown = "stored outputs shown" if report.executed is None else "outputs of this run"
     if problems:
         return f"FAILED ({'; '.join(problems)}; {shown})", False
@@ -323,7 +345,7 @@ def index_entries(reports: Iterable[Any], readme: str = "") -> list[BookEntry]:
     02_a.html | False | Slerp
     10_b.html | True | the B curve
     >>> index_entries(reps)[0].status
-    'FAILED (output differs from the stored output in cell(s) 3; outputs of this run)'
+    'FAILED (output differs from the stored output in cell 3; outputs of this run)'
     """
     reports = _check_reports(reports)
     described = readme_descriptions(readme)
@@ -475,8 +497,22 @@ def fold_parts(nb: Any) -> Any:
     return tagged
 
 
+def cell_anchor(name: str, label: str) -> str:
+    """The Sphinx label of a named cell on a notebook's page: the banner links to it.
+
+    >>> cell_anchor('05_circle_cases.ipynb', 'code cell 25 of 40')
+    'nb-05_circle_cases-code-cell-25'
+    """
+    number = label.split(" of ")[0].split()[-1]
+    return f"nb-{Path(name).stem}-code-cell-{number}"
+
+
 def prepare_notebook(report: Any, entry: BookEntry) -> Any:
     """The notebook of ``report`` as its page shows it: parts folded, a banner if not verified.
+
+    The banner quotes the status and links to each cell it names (``code cell
+    25 of 40``, as ``quatsym verify`` names it); each such cell gets an anchor
+    (:func:`cell_anchor`).  A verified notebook gets no banner.
 
     Parameters
     ----------
@@ -510,11 +546,20 @@ def prepare_notebook(report: Any, entry: BookEntry) -> Any:
     nb = copy.deepcopy(_notebook_of(report))
     fold_parts(nb)
     if not entry.ok:
+        labels = getattr(report, "labels", None) or {}
+        named = [i for i in _named_cells(report) if i in labels and i < len(nb.cells)]
+        links = []
+        for i in sorted(named, reverse=True):  # anchors from the end, so the indices stay valid
+            anchor = cell_anchor(entry.name, labels[i])
+            nb.cells.insert(i, nbformat.v4.new_markdown_cell(f"({anchor})="))
+        for i in named:
+            links.append(f"{{ref}}`{labels[i]} <{cell_anchor(entry.name, labels[i])}>`")
         banner = (
             "```{admonition} Not verified in this run\n"
             ":class: warning quatsym-not-verified\n"
             f"`quatsym verify` reported: {markdown_escape(entry.status)}\n"
-            "```"
+            + (f"\nGo to {', '.join(links)}.\n" if links else "")
+            + "```"
         )
         nb.cells.insert(0, nbformat.v4.new_markdown_cell(banner))
     return nb

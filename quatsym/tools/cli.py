@@ -3,11 +3,13 @@
 ``quatsym verify [PATH ...]`` executes every notebook (default: ``notebooks/``)
 with nbclient, one kernel per notebook and ``--jobs`` notebooks at a time (one
 per core by default), prints one line per notebook in notebook order and a
-summary, and exits 1 if any notebook fails (a cell error, an output that
-differs from the stored one, a stored problem, a notebook never executed, or a
-``NOT PROVEN`` / ``FAILED`` verdict).  A failure names the cell (its index in
-the notebook and its first source line) and shows the error without terminal
-colours; a stale output is shown as a short unified diff.
+summary, and exits 1 if any notebook fails (:data:`PASS_RULE`: a cell error,
+an output that differs from the stored one, a stored problem, a notebook never
+executed, or a printed ``NOT PROVEN`` / ``FAILED`` / ``NOT below`` verdict
+outside a cell tagged ``shows-failure``).  A failure names the cell as a
+reader finds it (``code cell 25 of 40`` and its first source line) and shows
+the error without terminal colours; a stale output is shown as a short unified
+diff.
 
 ``--book DIR`` also builds the book of the run (the ``docs`` extra).
 
@@ -37,7 +39,7 @@ from typing import Any, TextIO
 from .. import __version__
 from . import runner
 
-__all__ = ["main", "Progress", "NOTEBOOKS_EXTRA"]
+__all__ = ["main", "Progress", "NOTEBOOKS_EXTRA", "PASS_RULE", "plural"]
 
 #: How to install what executing notebooks needs.
 NOTEBOOKS_EXTRA = "pip install 'quatsym[notebooks]'"
@@ -48,6 +50,25 @@ _EXTRA_MODULES = {
 }
 #: Output diffs shown per notebook; the other differing cells are only listed.
 MAX_DIFFS = 5
+#: When a notebook passes, as ``quatsym verify --help`` and the README state it.
+PASS_RULE = (
+    "A notebook passes when every code cell runs without error, every cell's text output equals "
+    "the stored one (after notebooks/sanitize.cfg masks addresses and timings), the stored notebook "
+    "was fully executed and stores no error, and no cell prints a failing verdict: NOT PROVEN "
+    "(a proof), FAILED (a witness) or NOT below (a bound, quatsym.bound). A cell that shows a "
+    "false claim on purpose carries the cell tag 'shows-failure': its failing verdicts are counted "
+    "apart and do not fail the notebook, but a tagged cell that prints none fails it. "
+    "Exit status: 0 when every notebook passes, 1 otherwise, 2 for a usage error."
+)
+
+
+def plural(n: int, word: str, words: str | None = None) -> str:
+    """``n`` and ``word``, in the plural unless ``n`` is 1.
+
+    >>> plural(1, 'notebook'), plural(9, 'notebook'), plural(2, 'witness', 'witnesses')
+    ('1 notebook', '9 notebooks', '2 witnesses')
+    """
+    return f"{n} {word if n == 1 else (words or word + 's')}"
 
 
 class _Usage(Exception):
@@ -61,7 +82,7 @@ class Progress:
     of ``m``; ``done(k)`` removes it; ``print(text)`` writes a finished line to
     stdout above the status line.  The status line goes to ``stream``
     (stderr) only if that is a terminal, cut to ``width`` (the terminal's), e.g.
-    ``[3/8] 05_circle_cases.ipynb cell 12/40 · [4/8] 06_circular_blending.ipynb cell 3/44``.
+    ``[3/8] 05_circle_cases.ipynb code cell 12 of 40 · [4/8] 06_circular_blending.ipynb code cell 3 of 44``.
     """
 
     def __init__(self, total: int, stream: TextIO | None = None, enabled: bool | None = None,
@@ -91,7 +112,7 @@ class Progress:
             self._shown = False
 
     def cell(self, k: int, name: str, c: int, m: int) -> None:
-        self.running[k] = f"[{k}/{self.total}] {name} cell {c}/{m}"
+        self.running[k] = f"[{k}/{self.total}] {name} code cell {c} of {m}"
         self._draw()
 
     def done(self, k: int) -> None:
@@ -110,6 +131,16 @@ def _jobs(text: str) -> int:
         raise argparse.ArgumentTypeError(f"expected a whole number of notebooks at a time, got {text!r}") from None
     if n < 1:
         raise argparse.ArgumentTypeError(f"expected at least 1 notebook at a time, got {n}")
+    return n
+
+
+def _timeout(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number of seconds per cell, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1 second per cell, got {n}")
     return n
 
 
@@ -141,29 +172,35 @@ def report_lines(k: int, total: int, rep: runner.NotebookReport) -> list[str]:
     """The lines ``quatsym verify`` prints for notebook ``k`` of ``total``."""
     v = rep.verdicts
     status = "ok" if rep.ok else "FAILED"
+    shown_failures = f"; {rep.shown_failures} shown failing on purpose" if rep.shown_failures else ""
     lines = [
-        f"[{k}/{total}] {rep.path.name} ... {status} ({rep.seconds:.1f} s; {rep.matched}/{rep.cells} cells match"
+        f"[{k}/{total}] {rep.path.name} ... {status} ({rep.seconds:.1f} s; "
+        f"{rep.matched} of {plural(rep.cells, 'code cell')} match" + ("es" if rep.cells == 1 else "")
         + (" before the error" if rep.error_cell is not None else "")
-        + f"; {v.get('proven', 0)} proven, {v.get('witnessed', 0)} witnessed)"
+        + f"; {v.get('proven', 0)} proven, {v.get('witnessed', 0)} witnessed{shown_failures})"
     ]
     again = f"run `quatsym execute {shlex.quote(str(rep.path))}` first"
     if rep.never_executed and len(rep.never_executed) == rep.code_cells:
         lines.append(f"    never executed: {again}")
     elif rep.never_executed:
-        lines.append(f"    code cell(s) {runner.few(rep.never_executed)} never executed: {again}")
+        cells = runner.few(rep.labels.get(i, f"cell {i}") for i in rep.never_executed)
+        lines.append(f"    {cells} never executed: {again}")
     if rep.error:
         lines.append(f"    error in {rep.error}" if rep.error_cell is not None else f"    error: {rep.error}")
         lines.extend(_indent(rep.traceback))
     shown = [i for i in rep.mismatched if i in rep.diffs]
     for i in shown[:MAX_DIFFS]:
-        lines.append(f"    cell {i} `{rep.first_lines[i]}`: output differs from the stored output")
+        lines.append(f"    {rep.where(i)}: output differs from the stored output")
         lines.extend(_indent(rep.diffs[i]))
     if len(shown) > MAX_DIFFS:
-        lines.append(f"    … and {len(shown) - MAX_DIFFS} more cells differ: {runner.few(shown[MAX_DIFFS:])}")
+        rest = runner.few(rep.labels.get(i, f"cell {i}") for i in shown[MAX_DIFFS:])
+        lines.append(f"    … and {len(shown) - MAX_DIFFS} more cells differ: {rest}")
     for s in rep.stored:
         lines.append(f"    stored notebook: {s}")
-    if v.get("not_proven") or v.get("witness_failed"):
-        lines.append(f"    {v.get('not_proven', 0)} NOT PROVEN, {v.get('witness_failed', 0)} witness(es) FAILED")
+    for i, names in rep.failing.items():
+        lines.append(f"    {rep.where(i)}: printed {' and '.join(names)}")
+    for i in rep.unearned_tags:
+        lines.append(f"    {rep.where(i)}: tagged {runner.SHOWS_FAILURE} but printed no failing verdict")
     return lines
 
 
@@ -198,13 +235,18 @@ def _verify(args: argparse.Namespace) -> int:
     _require_extra("verify")
     if args.book:
         _require_extra("verify --book", "docs")
+    if not args.paths and not Path("notebooks").is_dir():
+        raise _Usage(
+            "quatsym verify: no notebooks/ folder here (the default, in a clone of quatsym); "
+            "pass the notebooks or folders to check: quatsym verify PATH ..."
+        )
     paths = args.paths or ["notebooks"]
     notebooks = _notebooks("verify", paths)
     cfg = Path(args.sanitize) if args.sanitize else notebooks[0].parent / "sanitize.cfg"
     sanitizers = runner.load_sanitizers(cfg)
     jobs = min(args.jobs or runner.default_jobs(), len(notebooks))
     start = time.perf_counter()
-    print(f"quatsym verify: {len(notebooks)} notebook(s), {jobs} at a time", flush=True)
+    print(f"quatsym verify: {plural(len(notebooks), 'notebook')}, {jobs} at a time", flush=True)
     progress = Progress(len(notebooks))
     reports = runner.check_notebooks(
         notebooks,
@@ -215,7 +257,7 @@ def _verify(args: argparse.Namespace) -> int:
         on_done=_in_order(progress, lambda k, rep: report_lines(k, len(notebooks), rep)),
     )
     progress.clear()
-    kinds = ("proven", "not_proven", "witnessed", "witness_failed")
+    kinds = ("proven", "not_proven", "witnessed", "witness_failed", "bound_exceeded")
     totals = {key: sum(r.verdicts.get(key, 0) for r in reports) for key in kinds}
     book_error = None
     if args.book:
@@ -233,11 +275,12 @@ def _verify(args: argparse.Namespace) -> int:
     checks_bad = sum(r.cells - r.matched for r in reports)
     print("-" * 72)
     print(
-        f"summary: {len(reports)} notebooks run, {passed} passed, {failed} failed; "
-        f"cells {checks_ok} matched, {checks_bad} differed; "
+        f"summary: {plural(len(reports), 'notebook')} run, {passed} passed, {failed} failed; "
+        f"code cells {checks_ok} matched, {checks_bad} differed; "
         f"claims {totals['proven']} proven, {totals['not_proven']} not proven; "
         f"witnesses {totals['witnessed']} passed, {totals['witness_failed']} failed; "
-        f"{elapsed:.1f} s"
+        + (f"bounds {totals['bound_exceeded']} NOT below their limit; " if totals["bound_exceeded"] else "")
+        + f"{elapsed:.1f} s"
     )
     if book_error is not None:
         print(f"quatsym verify: the book was not built: {book_error}", file=sys.stderr)
@@ -247,7 +290,7 @@ def _verify(args: argparse.Namespace) -> int:
 
 def _execute_lines(k: int, rep: runner.NotebookReport) -> list[str]:
     if rep.error is None:
-        return [f"{rep.path}: executed in {rep.seconds:.1f} s ({rep.code_cells} code cells), outputs stored"]
+        return [f"{rep.path}: executed in {rep.seconds:.1f} s ({plural(rep.code_cells, 'code cell')}), outputs stored"]
     where = "error in " if rep.error_cell is not None else "error: "
     return [f"{rep.path}: FAILED, file left unchanged; {where}{rep.error}", *_indent(rep.traceback)]
 
@@ -269,20 +312,35 @@ def _execute(args: argparse.Namespace) -> int:
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="quatsym", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="quatsym", description="The quatsym command line: verify and execute the worked-solution notebooks."
+    )
     parser.add_argument("--version", action="version", version=f"quatsym {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     jobs_help = "notebooks run at a time, one kernel each (default: one per core)"
-    v = sub.add_parser("verify", help="execute and check the worked-solution notebooks")
-    v.add_argument("paths", nargs="*", help="notebooks or folders (default: notebooks/)")
+    timeout_help = "seconds a cell may run, at least 1 (default 300)"
+    v = sub.add_parser(
+        "verify",
+        help="execute and check the worked-solution notebooks",
+        description="Execute every notebook in a fresh Python kernel and compare each code cell's "
+        "output with the stored one; print one line per notebook and a summary.",
+        epilog=PASS_RULE,
+    )
+    v.add_argument("paths", nargs="*", help="notebooks or folders (default: notebooks/, in a clone of quatsym)")
     v.add_argument("-j", "--jobs", type=_jobs, help=jobs_help)
-    v.add_argument("--timeout", type=int, default=300, help="seconds per cell (default 300)")
+    v.add_argument("--timeout", type=_timeout, default=300, help=timeout_help)
     v.add_argument("--sanitize", help="nbval sanitize file (default: <folder>/sanitize.cfg)")
     v.add_argument("--book", help="also build the book of the executed notebooks (Sphinx) in this folder")
-    e = sub.add_parser("execute", help="run notebooks in a fresh kernel and store the outputs")
+    e = sub.add_parser(
+        "execute",
+        help="run notebooks in a fresh kernel and store the outputs",
+        description="Restart and run all: run each notebook in a fresh Python kernel and write its new "
+        "outputs into the file (review the diff before committing). A notebook in which a cell raises "
+        "is left as it was.",
+    )
     e.add_argument("paths", nargs="+", help="notebooks or folders")
     e.add_argument("-j", "--jobs", type=_jobs, help=jobs_help)
-    e.add_argument("--timeout", type=int, default=300, help="seconds per cell (default 300)")
+    e.add_argument("--timeout", type=_timeout, default=300, help=timeout_help)
     return parser
 
 

@@ -8,11 +8,30 @@ order of the notebooks.  A notebook *passes* (:attr:`NotebookReport.ok`) when
 every code cell runs without error, every cell's text output, after the same
 sanitizing as nbval's (``notebooks/sanitize.cfg``), equals the stored one, the
 stored notebook has no problems (:func:`stored_problems`) and no never-executed
-cells, and no verdict printed ``NOT PROVEN`` or ``FAILED``.  The report also counts
-the verdict lines that :class:`quatsym.verify.Proof` and
-:class:`quatsym.verify.Witness` print, names the cell that raised (index and
-first source line, traceback without terminal colours) and keeps a short
-unified diff of every output that differs.
+cells, and no cell printed a failing verdict: ``NOT PROVEN`` (a
+:class:`quatsym.verify.Proof`), ``FAILED`` (a :class:`quatsym.verify.Witness`)
+or a bound that does not hold (``NOT below``, :func:`quatsym.bound`).  A cell
+that shows a false claim on purpose is tagged ``shows-failure``
+(:data:`SHOWS_FAILURE`): its failing verdicts are counted apart and do not
+fail the notebook, but the tag must be earned - a tagged cell that prints no
+failing verdict is a problem.  The kernel must be Python (a notebook whose
+kernelspec names another language is refused, not run in a Python kernel).
+
+**One normalization.**  ``quatsym verify``, nbval (``make test``) and the book
+compare a cell's outputs in one way: the text outputs (:data:`COMPARED`; not
+images), consecutive stream outputs of one name coalesced, then the
+(regex, replacement) pairs of ``notebooks/sanitize.cfg``
+(:func:`load_sanitizers`), which mask only memory addresses and timings.
+:func:`cell_texts` is that normalization; nbval reads the same file
+(``--nbval-sanitize-with``) and the book shows the runner's verdict.
+
+**One numbering.**  A cell is named as a reader finds it: ``code cell 25 of
+40`` (code cells with source counted from 1, as the progress line counts them)
+and its first source line (:func:`cell_label`).  The report keeps the
+indices into ``nb.cells`` and a label for each (:meth:`NotebookReport.where`).
+The report also counts the verdict lines, names the cell that raised
+(traceback without terminal colours) and keeps a short unified diff of every
+output that differs.
 """
 
 from __future__ import annotations
@@ -33,8 +52,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..bounds import EXCEEDED
+
 __all__ = [
     "NotebookReport",
+    "COMPARED",
+    "SHOWS_FAILURE",
+    "FAILING_VERDICTS",
+    "cell_label",
+    "not_python",
     "find_notebooks",
     "load_sanitizers",
     "stored_problems",
@@ -51,14 +77,21 @@ __all__ = [
 ]
 
 #: The output kinds compared, as nbval compares them (images are not).
-_COMPARED = ("text/plain", "text/latex", "text/markdown", "text/html")
+COMPARED = ("text/plain", "text/latex", "text/markdown", "text/html")
 
 _VERDICTS = {
     "proven": re.compile(r"^PROVEN: ", re.M),
     "not_proven": re.compile(r"^NOT PROVEN: ", re.M),
     "witnessed": re.compile(r"^WITNESSED: ", re.M),
     "witness_failed": re.compile(r"^FAILED: ", re.M),
+    "bound_exceeded": re.compile(re.escape(EXCEEDED)),
 }
+
+#: The verdicts that fail a notebook, with how a report names them.
+FAILING_VERDICTS = {"not_proven": "NOT PROVEN", "witness_failed": "FAILED", "bound_exceeded": EXCEEDED}
+
+#: The cell tag of a cell that shows a failing verdict on purpose (a false claim refuted).
+SHOWS_FAILURE = "shows-failure"
 
 #: ECMA-48 control sequences (IPython colours its tracebacks with them).
 _ANSI = re.compile(r"\x1b\[[0-9;?]*[ -/]*[@-~]|\x1b[@-Z\\-_]")
@@ -131,6 +164,36 @@ def first_line(source: str, width: int = 60) -> str:
     return ""
 
 
+def cell_label(number: int, total: int, source: str | None = None) -> str:
+    """How a report names a code cell: its number among the code cells, and its first source line.
+
+    >>> cell_label(25, 40, 'assert x == 1\\nmore'), cell_label(3, 40)
+    ('code cell 25 of 40 `assert x == 1`', 'code cell 3 of 40')
+    """
+    text = f"code cell {number} of {total}"
+    line = first_line(source or "")
+    return f"{text} `{line}`" if line else text
+
+
+def not_python(nb: Any) -> str | None:
+    """Why a notebook is not run in a Python kernel (its kernelspec names another one), or None.
+
+    >>> not_python({'metadata': {'kernelspec': {'name': 'ir', 'language': 'R', 'display_name': 'R'}}})
+    "its kernel is 'ir' (R), not Python"
+    >>> not_python({'metadata': {'kernelspec': {'name': 'python3'}}}) is None
+    True
+    """
+    meta = nb.get("metadata", {}) or {}
+    spec = meta.get("kernelspec") or {}
+    language = spec.get("language") or (meta.get("language_info") or {}).get("name")
+    name = spec.get("name")
+    if language is not None and str(language).lower() != "python":
+        return f"its kernel is {name!r} ({language}), not Python"
+    if language is None and name is not None and not str(name).lower().startswith("python"):
+        return f"its kernel is {name!r}, not Python"
+    return None
+
+
 def few(items: Iterable[Any], shown: int = 5) -> str:
     """The first few of a list, and how many there are (for messages and the book's index).
 
@@ -142,20 +205,35 @@ def few(items: Iterable[Any], shown: int = 5) -> str:
     return text if len(items) <= shown else f"{text}, … ({len(items)} in all)"
 
 
+def _number_cells(nb: Any) -> dict[int, str]:
+    """The label (:func:`cell_label`, without source) of each executed code cell, by index in ``nb.cells``."""
+    code = _code_cells(nb)
+    return {i: cell_label(k, len(code)) for k, i in enumerate(code, 1)}
+
+
 def _output_text(output: dict) -> str:
     kind = output.get("output_type")
     if kind == "stream":
         return "".join(output.get("text", ""))
     if kind in ("execute_result", "display_data"):
         data = output.get("data", {})
-        return "\n".join("".join(data[k]) for k in _COMPARED if k in data)
+        return "\n".join("".join(data[k]) for k in COMPARED if k in data)
     if kind == "error":
         return f"{output.get('ename')}: {output.get('evalue')}"
     return ""
 
 
 def cell_texts(cell: dict, sanitizers: Sequence[tuple[re.Pattern, str]] = ()) -> list[str]:
-    """The sanitized text outputs of one code cell (images are not compared)."""
+    """The normalized text outputs of one code cell, as every comparison uses them (images are not compared).
+
+    Consecutive stream outputs of one name are coalesced, then each text goes
+    through the ``sanitizers`` (:func:`load_sanitizers`) in order.
+
+    >>> cell = {'outputs': [{'output_type': 'stream', 'name': 'stdout', 'text': 'at 0x7f'},
+    ...                     {'output_type': 'stream', 'name': 'stdout', 'text': '3a\\n'}]}
+    >>> cell_texts(cell, [(re.compile('0x[0-9a-f]+'), 'ADDR')])
+    ['at ADDR\\n']
+    """
     texts: list[str] = []
     outputs: list[dict] = []
     # Consecutive stream outputs of one name are one text: the kernel may split
@@ -247,26 +325,28 @@ def stored_problems(nb: dict, *, unexecuted: bool = True) -> list[str]:
 
     >>> stored_problems({'cells': [{'cell_type': 'code', 'source': 'x = 1',
     ...                             'execution_count': None, 'outputs': []}]})
-    ['code cell 0 was never executed']
+    ['code cell 1 of 1 `x = 1` was never executed']
     >>> stored_problems({'cells': [{'cell_type': 'code', 'source': 'x = 1; x',
     ...                             'execution_count': 1, 'outputs': []}]})
-    ['code cell 0 has no stored output']
+    ['code cell 1 of 1 `x = 1; x` has no stored output']
     """
     problems = []
-    for i in _code_cells(nb):
+    code = _code_cells(nb)
+    for k, i in enumerate(code, 1):
         cell = nb["cells"][i]
         src = "".join(cell.get("source", ""))
+        where = cell_label(k, len(code), src)
         if cell.get("execution_count") is None:
             if not unexecuted:
                 continue
-            problems.append(f"code cell {i} was never executed")
+            problems.append(f"{where} was never executed")
         if not cell.get("outputs") and _expects_output(src):
-            problems.append(f"code cell {i} has no stored output")
+            problems.append(f"{where} has no stored output")
         for out in cell.get("outputs", []):
             if out.get("output_type") == "error" and "raises-exception" not in cell.get(
                 "metadata", {}
             ).get("tags", []):
-                problems.append(f"code cell {i} stores an error ({out.get('ename')})")
+                problems.append(f"{where} stores an error ({out.get('ename')})")
     return problems
 
 
@@ -365,13 +445,22 @@ class NotebookReport:
     """What running one notebook found.
 
     ``cells`` counts the code cells compared (after an error: those before
-    it), ``code_cells`` all code cells.  ``error`` is one line (the cell, its
-    first source line, the exception); ``error_cell`` is its index in
+    it), ``code_cells`` all code cells.  ``error`` is one line (the cell as
+    :meth:`where` names it, the exception); ``error_cell`` is its index in
     ``nb.cells`` and ``traceback`` the kernel's traceback without colour
     codes, shortened.  ``diffs`` maps the index of each cell whose output
-    differs to a short unified diff and ``first_lines`` to its first source
+    differs to a short unified diff; ``labels`` maps the index of every code
+    cell to ``code cell k of n`` and ``first_lines`` to its first source
     line; ``never_executed`` lists the code cells stored without ever having
-    been run.
+    been run.  ``failing`` maps the index of each cell that printed a failing
+    verdict to their names (``NOT PROVEN``, ``FAILED``, ``NOT below``);
+    ``shown_failures`` counts those printed on purpose by cells tagged
+    :data:`SHOWS_FAILURE`, and ``unearned_tags`` lists the tagged cells that
+    printed none.
+
+    >>> r = NotebookReport(Path('x.ipynb'), labels={4: 'code cell 2 of 3'}, first_lines={4: 'y = 2'})
+    >>> r.where(4), r.where(7)
+    ('code cell 2 of 3 `y = 2`', 'cell 7')
     """
 
     path: Path
@@ -389,6 +478,10 @@ class NotebookReport:
     first_lines: dict = field(default_factory=dict)
     verdicts: dict = field(default_factory=dict)
     executed: object = None
+    labels: dict = field(default_factory=dict)
+    failing: dict = field(default_factory=dict)
+    shown_failures: int = 0
+    unearned_tags: list = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -397,9 +490,17 @@ class NotebookReport:
             and not self.mismatched
             and not self.stored
             and not self.never_executed
-            and self.verdicts.get("not_proven", 0) == 0
-            and self.verdicts.get("witness_failed", 0) == 0
+            and not self.unearned_tags
+            and all(self.verdicts.get(kind, 0) == 0 for kind in FAILING_VERDICTS)
         )
+
+    def where(self, i: int) -> str:
+        """Cell ``i`` of ``nb.cells`` as a reader finds it: ``code cell k of n `first line```."""
+        label = self.labels.get(i)
+        if label is None:
+            return f"cell {i}"
+        line = self.first_lines.get(i, "")
+        return f"{label} `{line}`" if line else label
 
 
 def _traceback_excerpt(lines: Sequence[str], limit: int = TRACEBACK_LINES) -> str:
@@ -412,15 +513,18 @@ def _traceback_excerpt(lines: Sequence[str], limit: int = TRACEBACK_LINES) -> st
     return "\n".join(_shorten(ln) for ln in kept)
 
 
-def _record_error(report: NotebookReport, exc: Exception, run: Any, cell_index: int | None) -> None:
+def _record_error(report: NotebookReport, exc: Exception, run: Any, cell_index: int | None,
+                  timeout: int) -> None:
     """Fill ``report.error`` (one line), ``error_cell`` and ``traceback`` from an execution error."""
-    from nbclient.exceptions import CellExecutionError
+    from nbclient.exceptions import CellExecutionError, CellTimeoutError
 
     where = ""
     if cell_index is not None:
         report.error_cell = cell_index
-        where = f"cell {cell_index} `{first_line(''.join(run.cells[cell_index].source))}`: "
-    if isinstance(exc, CellExecutionError):
+        where = f"{report.where(cell_index)}: "
+    if isinstance(exc, CellTimeoutError):
+        what = f"timed out: the cell ran longer than the limit of {timeout} s per cell (--timeout)"
+    elif isinstance(exc, CellExecutionError):
         what = exc.ename + (f": {exc.evalue}" if exc.evalue else "")
         outputs = run.cells[cell_index].outputs if cell_index is not None else []
         tb = [ln for out in outputs if out.get("output_type") == "error" for ln in out.get("traceback", [])]
@@ -443,13 +547,19 @@ async def _run(path: Path, *, timeout: int, on_cell: CellHook | None) -> tuple[A
         report.error = _shorten(f"cannot read {path}: {type(exc).__name__}: {' '.join(str(exc).split())}", 300)
         return None, None, report
     report.code_cells = len(_code_cells(nb))
+    report.labels = _number_cells(nb)
+    report.first_lines = {i: first_line("".join(nb.cells[i].source)) for i in report.labels}
+    refused = not_python(nb)
+    if refused is not None:
+        report.error = f"not run: {refused} (quatsym runs Python notebooks only)"
+        return nb, None, report
     run = copy.deepcopy(nb)
     client = _client(run, timeout=timeout, cwd=Path(path).parent, on_cell=on_cell, path=Path(path))
     start = time.perf_counter()
     try:
         await client.async_execute(**_kernel_options())
     except Exception as exc:  # the kernel's error, reported, not raised
-        _record_error(report, exc, run, client.quatsym_cell)
+        _record_error(report, exc, run, client.quatsym_cell, timeout)
     else:
         report.executed = run
     finally:
@@ -461,7 +571,7 @@ async def _run(path: Path, *, timeout: int, on_cell: CellHook | None) -> tuple[A
 async def _check(path: Path, *, timeout: int, sanitizers: Sequence[tuple[re.Pattern, str]],
                  on_cell: CellHook | None) -> NotebookReport:
     nb, run, report = await _run(path, timeout=timeout, on_cell=on_cell)
-    if nb is None:
+    if nb is None or run is None:
         return report
     report.stored = stored_problems(nb, unexecuted=False)
     report.never_executed = _never_executed(nb)
@@ -472,16 +582,26 @@ async def _check(path: Path, *, timeout: int, sanitizers: Sequence[tuple[re.Patt
         report.cells += 1
         ignore = "NBVAL_IGNORE_OUTPUT" in "".join(nb.cells[i].source)
         old_texts, new_texts = cell_texts(nb.cells[i], sanitizers), cell_texts(run.cells[i], sanitizers)
-        for t in new_texts:
-            for k, rx in _VERDICTS.items():
-                verdicts[k] += len(rx.findall(t))
+        shows_failure = SHOWS_FAILURE in nb.cells[i].get("metadata", {}).get("tags", [])
+        failed_here = []
+        for k, rx in _VERDICTS.items():
+            found = sum(len(rx.findall(t)) for t in new_texts)
+            if k in FAILING_VERDICTS and found:
+                failed_here.append(FAILING_VERDICTS[k])
+                if shows_failure:
+                    report.shown_failures += found
+                    continue
+            verdicts[k] += found
+        if failed_here and not shows_failure:
+            report.failing[i] = failed_here
+        if shows_failure and not failed_here:
+            report.unearned_tags.append(i)
         if ignore or old_texts == new_texts:
             report.matched += 1
         else:
             report.mismatched.append(i)
             if i not in report.never_executed:
                 report.diffs[i] = output_diff(old_texts, new_texts)
-                report.first_lines[i] = first_line("".join(nb.cells[i].source))
     report.verdicts = verdicts
     return report
 
