@@ -75,7 +75,9 @@ def bound(value: ArrayLike, limit: float) -> str:
         entry is bounded.  NaN never satisfies a bound.
     limit : float
         The fixed bound, chosen by the caller with a margin over the noise
-        (not derived from ``value``); printed with ``:g``.
+        (not derived from ``value``); printed with ``:g``.  A one-digit
+        limit (``1e-13``, ``5e-9``) prints as a bound that no reader (and
+        no scan of stored outputs) mistakes for a measured figure.
 
     Returns
     -------

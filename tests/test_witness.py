@@ -134,3 +134,18 @@ def test_samplers_are_checked_before_sampling():
 
     with pytest.raises(ValueError, match=r"FlatDraw.draw must return shape \(1000, 1\), got \(1000,\)"):
         qs.witness(t, {t: FlatDraw(0, 1)})
+
+
+def test_witness_prints_its_error_as_a_share_of_the_tolerance_not_its_digits():
+    """The printout bounds max error / tolerance by WITNESS_MARGIN: the same on every machine."""
+    from quatsym.verify.witness import WITNESS_MARGIN
+
+    t = sp.Symbol("t", real=True)
+    w = qs.witness(sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1, {t: qs.Uniform(-10, 10)})
+    assert w.holds and 0 <= w.ratio < WITNESS_MARGIN
+    assert "  max error / tolerance < 0.1; tolerance 1e-12·scale + 1e-13, scale = Σ|terms|" in repr(w)
+    assert f"{w.max_error:.1e}" not in repr(w)
+    # errors using a third of the tolerance: the witness holds, but its printout says the margin is missing
+    near = qs.witness(lambda t: np.full(len(t), 3.7e-13), {"t": qs.Uniform(0, 1)})
+    assert near.holds and near.ratio == pytest.approx(3.7e-13 / 1.1e-12)
+    assert "max error / tolerance = 3.4e-01, NOT below 0.1" in repr(near)

@@ -60,6 +60,7 @@ __all__ = [
     "SHOWS_FAILURE",
     "FAILING_VERDICTS",
     "cell_label",
+    "code_cells",
     "not_python",
     "find_notebooks",
     "load_sanitizers",
@@ -207,7 +208,7 @@ def few(items: Iterable[Any], shown: int = 5) -> str:
 
 def _number_cells(nb: Any) -> dict[int, str]:
     """The label (:func:`cell_label`, without source) of each executed code cell, by index in ``nb.cells``."""
-    code = _code_cells(nb)
+    code = code_cells(nb)
     return {i: cell_label(k, len(code)) for k, i in enumerate(code, 1)}
 
 
@@ -301,8 +302,13 @@ def _expects_output(src: str) -> bool:
     return bool(body) and isinstance(body[-1], ast.Expr) and not src.rstrip().endswith(";")
 
 
-def _code_cells(nb: Any) -> list[int]:
-    """Indices of the code cells that have source (the ones that are executed)."""
+def code_cells(nb: Any) -> list[int]:
+    """Indices in ``nb.cells`` of the code cells that have source: the ones executed, numbered from 1.
+
+    >>> code_cells({'cells': [{'cell_type': 'markdown', 'source': '# T'}, {'cell_type': 'code', 'source': ''},
+    ...                       {'cell_type': 'code', 'source': 'x = 1'}]})
+    [2]
+    """
     return [
         i
         for i, cell in enumerate(nb.get("cells", []))
@@ -311,7 +317,7 @@ def _code_cells(nb: Any) -> list[int]:
 
 
 def _never_executed(nb: Any) -> list[int]:
-    return [i for i in _code_cells(nb) if nb["cells"][i].get("execution_count") is None]
+    return [i for i in code_cells(nb) if nb["cells"][i].get("execution_count") is None]
 
 
 def stored_problems(nb: dict, *, unexecuted: bool = True) -> list[str]:
@@ -331,7 +337,7 @@ def stored_problems(nb: dict, *, unexecuted: bool = True) -> list[str]:
     ['code cell 1 of 1 `x = 1; x` has no stored output']
     """
     problems = []
-    code = _code_cells(nb)
+    code = code_cells(nb)
     for k, i in enumerate(code, 1):
         cell = nb["cells"][i]
         src = "".join(cell.get("source", ""))
@@ -363,7 +369,7 @@ def _client(run: Any, *, timeout: int, cwd: Path | None, on_cell: CellHook | Non
     from nbclient import NotebookClient
 
     ipc = Path(tempfile.mkdtemp(prefix="quatsym-kernel-"))
-    code = _code_cells(run)
+    code = code_cells(run)
     number = {i: k for k, i in enumerate(code, 1)}
     client = NotebookClient(
         run,
@@ -546,7 +552,7 @@ async def _run(path: Path, *, timeout: int, on_cell: CellHook | None) -> tuple[A
     except Exception as exc:  # not JSON, not a notebook
         report.error = _shorten(f"cannot read {path}: {type(exc).__name__}: {' '.join(str(exc).split())}", 300)
         return None, None, report
-    report.code_cells = len(_code_cells(nb))
+    report.code_cells = len(code_cells(nb))
     report.labels = _number_cells(nb)
     report.first_lines = {i: first_line("".join(nb.cells[i].source)) for i in report.labels}
     refused = not_python(nb)
@@ -577,7 +583,7 @@ async def _check(path: Path, *, timeout: int, sanitizers: Sequence[tuple[re.Patt
     report.never_executed = _never_executed(nb)
     verdicts = dict.fromkeys(_VERDICTS, 0)
     # After an error, the cells before the one that raised are still compared.
-    compared = [i for i in _code_cells(nb) if report.error is None or (report.error_cell or 0) > i]
+    compared = [i for i in code_cells(nb) if report.error is None or (report.error_cell or 0) > i]
     for i in compared:
         report.cells += 1
         ignore = "NBVAL_IGNORE_OUTPUT" in "".join(nb.cells[i].source)
