@@ -1,6 +1,9 @@
 """The unit tests and doctests on the other supported Pythons: ``make test-pythons`` (CI runs it after ``make test``).
 
-Usage: ``python scripts/test_pythons.py --uv .venv/bin/uv --jobs 2 3.12 3.13``.
+Usage: ``python scripts/test_pythons.py --uv .venv/bin/uv --jobs 2 3.12 3.13``;
+with ``--verify`` (``make verify-pythons``) it runs ``quatsym verify notebooks``
+there instead (the same environments, which have the notebooks extra), so a
+user on a newer Python gets "verified" too.
 
 For each version X.Y this finds an interpreter without hard-coded paths —
 pyenv's installs first (``$(pyenv root)/versions/X.Y.*``, newest patch
@@ -16,7 +19,7 @@ Sphinx build and the browser checks of its pages, which render the notebooks
 and take half of the unit-test time; they stay, with nbval's comparison of the
 notebooks, on the pinned 3.11 environment of ``make test``.
 
-Exit status: 1 if a found version's set-up or tests fail.  A version that is
+Exit status: 1 if a found version's set-up, tests or verification fail.  A version that is
 not found on this machine is reported as NOT TESTED at the end but does not
 fail the run by itself (nothing can be tested there; the summary says so).
 """
@@ -123,12 +126,25 @@ def venv_for(version: str, python: Path, full: str, uv: str) -> Path:
     return venv
 
 
+def command(venv: Path, jobs: str, *, verify: bool = False) -> list[str]:
+    """What runs in ``venv``: the unit tests and doctests, or (``verify``) ``quatsym verify notebooks``."""
+    if verify:
+        jobs_args = [] if jobs == "auto" else ["--jobs", str(jobs)]
+        return [str(venv / "bin" / "quatsym"), "verify", "notebooks", *jobs_args]
+    return [str(venv / "bin" / "python"), "-m", "pytest", "-q", "-p", "no:cacheprovider",
+            "-n", str(jobs), "--dist", "loadfile", "quatsym", "tests",
+            *(f"--ignore={path}" for path in ONLY_ON_MAIN_PYTHON)]
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("versions", nargs="*", help="Python versions X.Y (none: nothing to do)")
     parser.add_argument("--uv", default=shutil.which("uv") or "uv", help="the uv executable")
-    parser.add_argument("--jobs", default="auto", help="pytest-xdist workers (default: auto)")
+    parser.add_argument("--jobs", default="auto", help="pytest-xdist workers / notebooks at a time (default: auto)")
+    parser.add_argument("--verify", action="store_true",
+                        help="run `quatsym verify notebooks` instead of the unit tests and doctests")
     args = parser.parse_args(argv)
+    what = "quatsym verify notebooks" if args.verify else "its unit tests and doctests"
     if not args.versions:
         _say("no Python versions asked for (PYTHONS is empty): nothing run")
         return 0
@@ -138,7 +154,7 @@ def main(argv=None) -> int:
         if found is None:
             where = f"pyenv's versions under {pyenv_root()}" if pyenv_root() else "pyenv (not installed)"
             _say(f"Python {version}: NOT FOUND (looked in {where} and for python{version} on PATH); "
-                 "its unit tests and doctests were NOT run")
+                 f"{what}: NOT run")
             results[version] = "NOT FOUND, not tested"
             continue
         python, full = found
@@ -150,18 +166,13 @@ def main(argv=None) -> int:
             results[version] = f"{full}: set-up FAILED"
             continue
         start = time.perf_counter()
-        done = subprocess.run(
-            [str(venv / "bin" / "python"), "-m", "pytest", "-q", "-p", "no:cacheprovider",
-             "-n", str(args.jobs), "--dist", "loadfile", "quatsym", "tests",
-             *(f"--ignore={path}" for path in ONLY_ON_MAIN_PYTHON)],
-            cwd=ROOT,
-        )
-        outcome = "passed" if done.returncode == 0 else f"FAILED (pytest exit {done.returncode})"
+        done = subprocess.run(command(venv, args.jobs, verify=args.verify), cwd=ROOT)
+        tool = "quatsym verify" if args.verify else "pytest"
+        outcome = "passed" if done.returncode == 0 else f"FAILED ({tool} exit {done.returncode})"
         results[version] = f"{full}: {outcome} ({time.perf_counter() - start:.0f} s)"
-    _say(
-        f"unit tests and doctests (without {', '.join(ONLY_ON_MAIN_PYTHON)}) — "
-        + "; ".join(f"Python {v} {r}" for v, r in results.items())
-    )
+    heading = ("quatsym verify notebooks" if args.verify
+               else f"unit tests and doctests (without {', '.join(ONLY_ON_MAIN_PYTHON)})")
+    _say(f"{heading} — " + "; ".join(f"Python {v} {r}" for v, r in results.items()))
     return 1 if any("FAILED" in r for r in results.values()) else 0
 
 

@@ -235,3 +235,16 @@ def test_sanitize_cfg_masks_only_addresses_and_timings():
         text = rx.sub(rep, text)
     assert text == "at 0xADDRESS, TIME elapsed" and len(rules) == 2
     assert all(rx.sub(rep, "max error 8.1e-16") == "max error 8.1e-16" for rx, rep in rules)
+
+
+def test_nbval_verify_and_the_book_share_one_normalization():
+    """make test's nbval reads the file verify uses by default, and parses it to the same rules."""
+    from nbval.plugin import get_sanitize_patterns
+
+    root = Path(__file__).resolve().parents[1]
+    cfg = root / "notebooks" / "sanitize.cfg"
+    assert "--nbval-sanitize-with notebooks/sanitize.cfg" in (root / "Makefile").read_text()
+    ours = [(rx.pattern, rep) for rx, rep in runner.load_sanitizers(cfg)]
+    assert ours == get_sanitize_patterns(cfg.read_text(encoding="utf-8"))
+    # the book shows the runner's verdict: it has no comparison of its own
+    assert "cell_texts" not in (root / "quatsym" / "tools" / "book.py").read_text()

@@ -42,5 +42,16 @@ def test_a_missing_version_is_said_plainly_and_does_not_fail_alone():
     done = subprocess.run([sys.executable, str(SCRIPT), "2.1"], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert "test-pythons: Python 2.1: NOT FOUND (looked in " in done.stdout
-    assert "its unit tests and doctests were NOT run" in done.stdout
+    assert "its unit tests and doctests: NOT run" in done.stdout
     assert done.stdout.rstrip().endswith("Python 2.1 NOT FOUND, not tested")
+
+
+def test_verify_mode_runs_quatsym_verify_and_says_so_when_a_version_is_missing(tmp_path):
+    cmd = test_pythons.command(tmp_path / ".venv-py9.9", "2", verify=True)
+    assert cmd == [str(tmp_path / ".venv-py9.9" / "bin" / "quatsym"), "verify", "notebooks", "--jobs", "2"]
+    assert "pytest" in test_pythons.command(tmp_path, "2")
+    done = subprocess.run([sys.executable, str(SCRIPT), "--verify", "2.1"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert "test-pythons: Python 2.1: NOT FOUND (looked in " in done.stdout
+    assert "quatsym verify notebooks: NOT run" in done.stdout
+    assert done.stdout.rstrip().endswith("quatsym verify notebooks — Python 2.1 NOT FOUND, not tested")
