@@ -252,14 +252,15 @@ def test_banner_links_to_the_cells_it_names_which_get_anchors(tmp_path):
     code = [i for i, c in enumerate(nb.cells) if c.cell_type == "code"]
     labels = {i: f"code cell {k} of {len(code)}" for k, i in enumerate(code, 1)}
     bad = NotebookReport(tmp_path / "02_b.ipynb", executed=nb, mismatched=[code[1]], labels=labels,
-                         failing={code[-1]: ["NOT PROVEN"]}, verdicts={"not_proven": 1})
+                         failing={code[-1]: ["NOT PROVEN"]}, verdicts={"not_proven": 1},
+                         first_lines={code[1]: "x_1 = [1]"})
     (entry,) = index_entries([bad])
     assert f"in code cell 2 of {len(code)}" in entry.status
     assert f"code cell {len(code)} of {len(code)} printed NOT PROVEN" in entry.status
     page = prepare_notebook(bad, entry)
     assert len(page.cells) == len(nb.cells) + 3  # the banner and two anchors
     first, last = cell_anchor("02_b.ipynb", labels[code[1]]), cell_anchor("02_b.ipynb", labels[code[-1]])
-    assert f"{{ref}}`code cell 2 of {len(code)} <{first}>`" in page.cells[0].source
+    assert f"{{ref}}`code cell 2 of {len(code)} <{first}>` (x\\_1 \\= \\[1\\])" in page.cells[0].source
     for anchor, cell in ((first, nb.cells[code[1]]), (last, nb.cells[code[-1]])):
         k = next(j for j, c in enumerate(page.cells) if c.source == f"({anchor})=")
         assert page.cells[k + 1].source == cell.source  # the anchor stands right before its cell

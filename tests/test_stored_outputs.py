@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from quatsym.tools.runner import cell_label, code_cells, find_notebooks
+from quatsym.tools.runner import COMPARED, cell_label, code_cells, find_notebooks
 
 NOTEBOOKS = find_notebooks([Path(__file__).resolve().parent.parent / "notebooks"])
 
@@ -77,3 +77,11 @@ def test_the_rule_finds_raw_figures_and_passes_bounds():
 def test_no_stored_output_prints_a_raw_roundoff_figure(path):
     found = raw_roundoff(json.loads(path.read_text(encoding="utf-8")), path.name)
     assert found == [], "print these as bounds (quatsym.bound):\n" + "\n".join(found)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_stored_output_kind_is_one_verify_and_nbval_both_compare(path):
+    """nbval compares every kind but images, verify the text kinds (COMPARED): on these notebooks, the same."""
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    kinds = {k for c in nb["cells"] for out in c.get("outputs", []) for k in out.get("data", {})}
+    assert kinds - set(COMPARED) - {"image/png", "image/jpeg"} == set()

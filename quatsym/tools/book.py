@@ -552,8 +552,10 @@ def prepare_notebook(report: Any, entry: BookEntry) -> Any:
         for i in sorted(named, reverse=True):  # anchors from the end, so the indices stay valid
             anchor = cell_anchor(entry.name, labels[i])
             nb.cells.insert(i, nbformat.v4.new_markdown_cell(f"({anchor})="))
+        first_lines = getattr(report, "first_lines", None) or {}
         for i in named:
-            links.append(f"{{ref}}`{labels[i]} <{cell_anchor(entry.name, labels[i])}>`")
+            line = f" ({markdown_escape(first_lines[i])})" if first_lines.get(i) else ""
+            links.append(f"{{ref}}`{labels[i]} <{cell_anchor(entry.name, labels[i])}>`{line}")
         banner = (
             "```{admonition} Not verified in this run\n"
             ":class: warning quatsym-not-verified\n"
