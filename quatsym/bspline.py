@@ -26,11 +26,13 @@ implemented here:
   ω₀ = ω₁).
 * **interpolation** (not in the paper, whose curve approximates its control
   points): the control points p₀ … pₙ₋₁ are solved so that q(tₖ) = kₖ for
-  every key.  Start from pₖ = kₖ; repeat: residuals rₖ = log(q(tₖ)⁻¹ kₖ)
-  (body frame, 3-vectors), corrections δ = M⁻¹r with M the collocation
-  matrix of the R⁴ spline (including the end condition), pₖ ← pₖ exp(δₖ).
-  Stop when max|rₖ| ≤ ``tol`` (default 1e-13 rad, i.e. |log| ≤ tol; the
-  rotation error is 2·tol); :data:`MAX_ITERATIONS` without convergence raise
+  every key.  Start from pₖ = kₖ; Newton's method on the residuals
+  rₖ = log(kₖ q(tₖ)⁻¹) (space frame, 3-vectors) with corrections
+  pₖ ← exp(δₖ) pₖ, the Jacobian ∂r/∂δ (block-tridiagonal: rₖ depends on
+  pₖ₋₁, pₖ, pₖ₊₁) by forward differences, a step halved until max|r|
+  decreases.
+  Stop when max|rₖ| ≤ ``tol`` (default 1e-13, i.e. a rotation error of at
+  most 2·tol rad); :data:`MAX_ITERATIONS` without convergence raise
   ``ValueError`` (far-apart keys, see there).
 * **derivatives**: analytic — q is a product of exponentials with scalar
   exponents B̃ⱼ(t), so ω = 2q⁻¹q′ and ω′ follow from
@@ -136,7 +138,7 @@ class CumulativeBSpline:
     shortest_path : bool
         Flip key signs first so that ⟨kᵢ, kᵢ₊₁⟩ ≥ 0.
     tol : float
-        Convergence criterion of the interpolation solve: max |log(q(tₖ)⁻¹kₖ)| ≤ tol.
+        Convergence criterion of the interpolation solve: max |log(kₖ q(tₖ)⁻¹)| ≤ tol.
 
     Attributes
     ----------
@@ -146,7 +148,7 @@ class CumulativeBSpline:
     iterations : int
         Iterations the interpolation solve took.
     residual : float
-        max |log(q(tₖ)⁻¹kₖ)| at the end of the solve.
+        max |log(kₖ q(tₖ)⁻¹)| at the end of the solve.
 
     Raises
     ------
@@ -207,7 +209,6 @@ class CumulativeBSpline:
         # cumulative basis per segment: rows B̃_{i}, B̃_{i+1}, B̃_{i+2} = suffix sums of B_{i-1+r}, r = 1, 2, 3
         self._cum = np.cumsum(self._coef[:, ::-1], axis=1)[:, ::-1][:, 1:]
         self._lambda = self._end_factors(knots)
-        self._collocation = self._collocation_matrix()
         self._solve(tol)
 
     @property
@@ -222,57 +223,92 @@ class CumulativeBSpline:
         d2_end = _polyval(c1, np.ones(()), 2)  # B_{n-3} … B_n at s = 1
         return float(d2_start[2] / d2_start[0]), float(d2_end[1] / d2_end[3])
 
-    def _collocation_matrix(self) -> Floats:
-        """M with (M p)ₖ = Σⱼ Bⱼ(tₖ) pⱼ for the R⁴ spline, phantoms eliminated by the end condition."""
-        n = self.n
-        full = np.zeros((n, n + 2))  # columns: p_{-1} … p_n
-        for kk in range(n):
-            i, s = (kk, 0.0) if kk < n - 1 else (n - 2, 1.0)
-            full[kk, i : i + 4] = _polyval(self._coef[i], np.array(s), 0)
-        la, lb = self._lambda
-        m = full[:, 1:-1].copy()
-        # p_{-1} ≈ (1 + λa) p_0 − λa p_1;  p_n ≈ (1 + λb) p_{n-1} − λb p_{n-2}
-        m[:, 0] += (1 + la) * full[:, 0]
-        m[:, 1] += -la * full[:, 0]
-        m[:, -1] += (1 + lb) * full[:, -1]
-        m[:, -2] += -lb * full[:, -1]
-        return m
+    def _controls(self, p: Floats) -> tuple[Floats, Floats]:
+        """Control points p₋₁ … pₙ (phantoms from the end condition) and ωⱼ = log(pⱼ₋₁⁻¹pⱼ), j = 0 … n.
 
-    def _set_controls(self, p: Floats) -> None:
+        ``p`` is (..., n, 4); the results are (..., n + 2, 4) and (..., n + 1, 3).
+        """
         la, lb = self._lambda
-        first = numeric.multiply(p[0], numeric.exp(-la * numeric.log(numeric.multiply(numeric.conjugate(p[0]), p[1]))))
-        last = numeric.multiply(p[-1], numeric.exp(lb * numeric.log(numeric.multiply(numeric.conjugate(p[-2]), p[-1]))))
-        ctrl = np.concatenate([first[None], p, last[None]])
-        rel = numeric.multiply(numeric.conjugate(ctrl[:-1]), ctrl[1:])
-        bad = np.flatnonzero(np.linalg.norm(rel + np.array([1.0, 0, 0, 0]), axis=-1) <= 1e-9)
+        w_first = numeric.log(numeric.multiply(numeric.conjugate(p[..., 0, :]), p[..., 1, :]))
+        w_last = numeric.log(numeric.multiply(numeric.conjugate(p[..., -2, :]), p[..., -1, :]))
+        first = numeric.multiply(p[..., 0, :], numeric.exp(-la * w_first))
+        last = numeric.multiply(p[..., -1, :], numeric.exp(lb * w_last))
+        ctrl = np.concatenate([first[..., None, :], p, last[..., None, :]], axis=-2)
+        rel = numeric.multiply(numeric.conjugate(ctrl[..., :-1, :]), ctrl[..., 1:, :])
+        bad = np.flatnonzero(
+            np.any(np.linalg.norm(rel + np.array([1.0, 0, 0, 0]), axis=-1) <= 1e-9, axis=tuple(range(rel.ndim - 2)))
+        )
         if bad.size:
             j = int(bad[0])
             raise ValueError(
                 f"control points {j - 1} and {j} are antipodal: the cumulative B-spline needs "
-                "log(p_{j-1}^-1 p_j); put keys closer together"
+                f"log(p_{j - 1}^-1 p_{j}); put keys closer together"
             )
-        self.control_points = ctrl
-        self._omega = numeric.log(rel)  # ωⱼ for j = 0 … n, row j
+        return ctrl, numeric.log(rel)
+
+    def _at_knots(self, ctrl: Floats, omega: Floats) -> Floats:
+        """q(tₖ) for every key time, for control points (..., n + 2, 4) and ωⱼ (..., n + 1, 3)."""
+        i = np.minimum(np.arange(self.n), self.n - 2)
+        s = np.where(np.arange(self.n) < self.n - 1, 0.0, 1.0)
+        th = _polyval(self._cum[i], s[:, None], 0)  # (n, 3)
+        v = np.stack([omega[..., i, :], omega[..., i + 1, :], omega[..., i + 2, :]], axis=-2)
+        zero = np.zeros_like(th)
+        return exp_product(ctrl[..., i, :], v, th, zero, zero).q
+
+    def _residual(self, p: Floats) -> Floats:
+        """rₖ = log(kₖ q(tₖ)⁻¹) for control points p (..., n, 4): (..., n, 3), space frame."""
+        q = self._at_knots(*self._controls(p))
+        return numeric.log(numeric.multiply(self.keys, numeric.conjugate(q)))
+
+    def _jacobian(self, p: Floats, r: Floats, eps: float = 1e-7) -> Floats:
+        """∂r/∂δ (3n × 3n) for pⱼ ← exp(δⱼ) pⱼ, by forward differences.
+
+        rₖ depends on pₖ₋₁, pₖ, pₖ₊₁ only (the phantoms on p₀, p₁ and pₙ₋₂,
+        pₙ₋₁), so the points j ≡ c (mod 3) are perturbed together: 9 batched
+        evaluations whatever n.
+        """
+        n = self.n
+        j_mat = np.zeros((n, 3, n, 3))
+        rows = np.arange(n)
+        moved = numeric.multiply(numeric.exp(eps * np.eye(3))[:, None, :], p[None])  # (3 directions, n, 4)
+        colour = (rows[None, :] % 3 == np.arange(3)[:, None])[:, None, :, None]  # (3 colours, 1, n, 1)
+        batch = np.where(colour, moved[None], p[None, None]).reshape(9, n, 4)
+        diff = (self._residual(batch) - r) / eps  # (9, n, 3)
+        for c in range(3):
+            for d in range(3):
+                for offset in (-1, 0, 1):  # column j = k + offset, if j ≡ c (mod 3)
+                    k = rows[((rows + offset) % 3 == c) & (rows + offset >= 0) & (rows + offset < n)]
+                    j_mat[k, :, k + offset, d] = diff[3 * c + d, k]
+        return j_mat.reshape(3 * n, 3 * n)
 
     def _solve(self, tol: float) -> None:
+        """Newton's method on r(p) = 0 with corrections pⱼ ← exp(δⱼ) pⱼ, halving steps that do not reduce |r|."""
         p = self.keys.copy()
-        residual = np.inf
-        for it in range(1, MAX_ITERATIONS + 1):
-            self._set_controls(p)
-            q = self(self.times)
-            r = numeric.log(numeric.multiply(numeric.conjugate(q), self.keys))
-            residual = float(np.max(np.linalg.norm(r, axis=-1)))
-            if residual <= tol:
-                self.iterations, self.residual = it - 1, residual
-                return
-            delta = np.linalg.solve(self._collocation, r)
-            p = numeric.multiply(p, numeric.exp(delta))
-            p /= np.linalg.norm(p, axis=-1, keepdims=True)
-        raise ValueError(
-            f"the interpolation solve did not converge in {MAX_ITERATIONS} iterations "
-            f"(residual {residual:.3g} rad > tol {tol:g}); keys too far apart for the cumulative "
-            "B-spline (steps near 180 degrees): put keys closer together"
-        )
+        r = self._residual(p)
+        residual = float(np.max(np.linalg.norm(r, axis=-1)))
+        it = 0
+        while residual > tol:
+            it += 1
+            if it > MAX_ITERATIONS:
+                raise ValueError(
+                    f"the interpolation solve did not converge in {MAX_ITERATIONS} iterations "
+                    f"(residual {residual:.3g} rad > tol {tol:g}); keys too far apart for the cumulative "
+                    "B-spline (steps near 180 degrees): put keys closer together"
+                )
+            delta = np.linalg.lstsq(self._jacobian(p, r), -r.ravel(), rcond=None)[0].reshape(-1, 3)
+            for _ in range(8):
+                trial = numeric.multiply(numeric.exp(delta), p)
+                trial /= np.linalg.norm(trial, axis=-1, keepdims=True)
+                r_trial = self._residual(trial)
+                new = float(np.max(np.linalg.norm(r_trial, axis=-1)))
+                if new < residual:
+                    break
+                delta = delta / 2
+            else:
+                continue
+            p, r, residual = trial, r_trial, new
+        self.iterations, self.residual = it, residual
+        self.control_points, self._omega = self._controls(p)
 
     def _locate(self, t: ArrayLike) -> tuple[NDArray[np.intp], Floats, Floats, bool]:
         a = np.asarray(t, dtype=float)
