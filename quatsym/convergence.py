@@ -30,30 +30,23 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .measures import rotation_angle
 from .methods import METHODS, Curve, Method
 from .motions import RotationProduct, key_ladder
 
 Floats = NDArray[np.float64]
 
+#: errors at or below this (rad) count as roundoff: the curve reproduces the motion there.
+EXACT = 1e-10
+
 __all__ = [
-    "rotation_angle",
     "time_errors",
     "shape_errors",
     "convergence_order",
     "ConvergenceStudy",
     "convergence_study",
+    "EXACT",
 ]
-
-
-def rotation_angle(p: ArrayLike, q: ArrayLike) -> Floats:
-    """∠(p, q) = 4 arcsin(min(|p − q|, |p + q|)/2) for unit p, q, broadcasting.
-
-    >>> float(rotation_angle([1.0, 0, 0, 0], [np.cos(0.1), np.sin(0.1), 0, 0]))
-    0.2
-    """
-    pa, qa = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
-    d = np.minimum(np.linalg.norm(pa - qa, axis=-1), np.linalg.norm(pa + qa, axis=-1))
-    return np.asarray(4 * np.arcsin(np.minimum(d / 2, 1.0)), dtype=float)
 
 
 def _curve_samples(curve: Curve, t: Floats) -> Floats:
@@ -161,11 +154,12 @@ class ConvergenceStudy:
     def orders(self, which: str = "time") -> Floats:
         """Measured order per (method, motion) for ``which`` in time, shape, time_interior, shape_interior.
 
-        NaN where an error is missing (refused keys) or zero (exact).
+        NaN where an error is missing (refused keys) or at roundoff level
+        (≤ :data:`EXACT` rad at some spacing: the method reproduces the motion, no order to fit).
         """
         e = getattr(self, which)
         out = np.full(e.shape[:2], np.nan)
-        ok = np.all(np.isfinite(e) & (e > 0), axis=-1)
+        ok = np.all(np.isfinite(e) & (e > EXACT), axis=-1)
         if np.any(ok):
             out[ok] = convergence_order(self.spacings, e[ok])[0]
         return out

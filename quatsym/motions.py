@@ -28,17 +28,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import numeric
+from .measures import rotation_angle
 from .products import ExpProduct, exp_product
 
 Floats = NDArray[np.float64]
 
 __all__ = ["RotationProduct", "random_motions", "KeyLadder", "key_ladder"]
-
-
-def _rotation_angle(p: Floats, q: Floats) -> Floats:
-    """4 arcsin(min(|p − q|, |p + q|)/2) ∈ [0, π]: the angle of p⁻¹q (sign-invariant)."""
-    d = np.minimum(np.linalg.norm(p - q, axis=-1), np.linalg.norm(p + q, axis=-1))
-    return np.asarray(4 * np.arcsin(np.minimum(d / 2, 1.0)), dtype=float)
 
 
 def _time_array(t: ArrayLike) -> tuple[Floats, bool]:
@@ -250,7 +245,7 @@ class RotationProduct:
             t = np.clip(t + step, lo, hi)
             if np.all(np.abs(step) <= 1e-13 * max(1.0, abs(lo), abs(hi))):
                 break
-        better = _rotation_angle(p, self._pointwise(t).q) <= _rotation_angle(p, self._pointwise(first).q)
+        better = rotation_angle(p, self._pointwise(t).q) <= rotation_angle(p, self._pointwise(first).q)
         return np.where(better, t, first)
 
     def _pointwise(self, t: Floats) -> ExpProduct:

@@ -20,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .measures import rotation_angle
+
 Floats = NDArray[np.float64]
 
 __all__ = ["directed_distances", "shape_distance"]
@@ -90,8 +92,7 @@ def directed_distances(points: ArrayLike, samples: ArrayLike) -> Floats:
         ends = np.where((np.abs(pa[rows, j]) >= np.abs(pb[rows, j]))[:, None], a[j], b[j])
         x = np.where(ins[:, None], x, ends)
         nearest[start : start + CHUNK] = x / np.linalg.norm(x, axis=-1, keepdims=True)
-    d = np.minimum(np.linalg.norm(p - nearest, axis=-1), np.linalg.norm(p + nearest, axis=-1))
-    return np.asarray(4 * np.arcsin(np.minimum(d / 2, 1.0)), dtype=float)
+    return rotation_angle(p, nearest)
 
 
 def shape_distance(a: ArrayLike, b: ArrayLike) -> float:

@@ -157,6 +157,14 @@ def stratified_sweep(
 
     Keys at times 0, 1, …, n − 1.  The loops run over methods and sequences
     (one curve construction each); sampling and measuring are vectorized.
+
+    Examples
+    --------
+    >>> from quatsym.keysets import stratified_keys
+    >>> from quatsym.methods import METHODS
+    >>> sw = stratified_sweep(stratified_keys(count=2, n_keys=5), {"slerp": METHODS["slerp"]})
+    >>> sw.values["path_ratio"].shape, bool(np.allclose(sw.values["path_ratio"], 1))
+    ((1, 4, 3, 2), True)
     """
     start = time.perf_counter()
     chosen = dict(METHODS if methods is None else methods)
