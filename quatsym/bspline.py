@@ -111,6 +111,38 @@ def cubic_basis(times: ArrayLike) -> tuple[Floats, Floats]:
     return coef, knots
 
 
+def _solve_block_tridiagonal(jac: Floats, rhs: Floats) -> Floats:
+    """x (n, 3) with J x = rhs for a block-tridiagonal J (3n × 3n, 3 × 3 blocks): block Thomas elimination.
+
+    Falls back to a dense least-squares solve if the elimination meets a
+    singular block or leaves a residual above 1e-10·|rhs| (no pivoting across blocks).
+    """
+    n = rhs.shape[0]
+    blocks = jac.reshape(n, 3, n, 3)
+    try:
+        c_prime = np.empty((n, 3, 3))
+        d_prime = np.empty((n, 3))
+        for k in range(n):  # construction time: a loop over the keys
+            diag = blocks[k, :, k, :]
+            d = rhs[k].copy()
+            if k > 0:
+                lower = blocks[k, :, k - 1, :]
+                diag = diag - lower @ c_prime[k - 1]
+                d = d - lower @ d_prime[k - 1]
+            upper = blocks[k, :, k + 1, :] if k < n - 1 else np.zeros((3, 3))
+            sol = np.linalg.solve(diag, np.column_stack([upper, d]))
+            c_prime[k], d_prime[k] = sol[:, :3], sol[:, 3]
+        x = np.empty((n, 3))
+        x[-1] = d_prime[-1]
+        for k in range(n - 2, -1, -1):
+            x[k] = d_prime[k] - c_prime[k] @ x[k + 1]
+        if np.linalg.norm(jac @ x.ravel() - rhs.ravel()) <= 1e-10 * max(np.linalg.norm(rhs), 1e-300):
+            return x
+    except np.linalg.LinAlgError:
+        pass
+    return np.asarray(np.linalg.lstsq(jac, rhs.ravel(), rcond=None)[0].reshape(n, 3), dtype=float)
+
+
 def _polyval(coef: Floats, s: Floats, order: int) -> Floats:
     """Σ_c coef[..., c] · d^order/ds^order sᶜ, for coef (..., 4) and s broadcasting against (...)."""
     c = coef
@@ -295,7 +327,7 @@ class CumulativeBSpline:
                     f"(residual {residual:.3g} rad > tol {tol:g}); keys too far apart for the cumulative "
                     "B-spline (steps near 180 degrees): put keys closer together"
                 )
-            delta = np.linalg.lstsq(self._jacobian(p, r), -r.ravel(), rcond=None)[0].reshape(-1, 3)
+            delta = _solve_block_tridiagonal(self._jacobian(p, r), -r)
             for _ in range(8):
                 trial = numeric.multiply(numeric.exp(delta), p)
                 trial /= np.linalg.norm(trial, axis=-1, keepdims=True)

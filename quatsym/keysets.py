@@ -289,15 +289,16 @@ def hard_keys(seed: int = 0) -> dict[str, HardKeys]:
         "keys on one small circle of S3 (radius sin 60 deg), unevenly spaced along it: the circular blend's best case",
         truth=truth,
     )
-    # keys nearly on one great circle, key 0 between keys 1 and 2: the circle through keys 0, 1, 2 reaches key 2
-    # the long way round (through about -m), the circle through 1, 2, 3 the short way (through about m).
+    # keys 1e-3 off one great circle, key 0 between keys 1 and 2: the circle through keys 0, 1, 2 reaches key 2
+    # the long way round (through about -m), the circle through 1, 2, 3 the short way (through about m), so at
+    # s = 1/2 of segment 1 the two arcs are nearly antipodal (exactly so in the limit of keys on the great circle).
     ang = np.array([0.3, 0.0, 1.0, 1.5])
-    off = np.array([0.02, 0.0, 0.0, -0.02])
+    off = np.array([1e-3, 0.0, 0.0, -1e-3])
     arcs = np.stack([np.cos(ang) * np.cos(off), np.sin(ang) * np.cos(off), np.sin(off), 0 * ang], axis=-1)
     add(
         "antipodal_arcs",
         numeric.multiply(base, arcs),
-        "keys near one great circle with key 0 between keys 1 and 2: at segment 1 the two circles' arcs run "
-        "in opposite directions round S3 (one short, one long), so their blend meets antipodal points",
+        "keys 0.001 rad off one great circle, key 0 between keys 1 and 2: at segment 1 the two circles' arcs run "
+        "in opposite directions round S3 (one short, one long) and are nearly antipodal at its middle",
     )
     return dict(sorted(out.items()))

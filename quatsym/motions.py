@@ -231,9 +231,12 @@ class RotationProduct:
         lo, hi = float(span[0]), float(span[1])
         t = np.clip(np.broadcast_to(np.asarray(start, dtype=float), p.shape[:-1]).copy(), lo, hi)
         first = t.copy()
+        first_angle: Floats | None = None
         for _ in range(iterations):
             e = self._pointwise(t)
             q, w, wd = e.q, e.omega, e.omega_dot
+            if first_angle is None:
+                first_angle = rotation_angle(p, q)
             wq = np.concatenate([np.zeros(w.shape[:-1] + (1,)), w], axis=-1)
             wdq = np.concatenate([np.zeros(wd.shape[:-1] + (1,)), wd], axis=-1)
             q1 = numeric.multiply(q, wq) / 2
@@ -245,7 +248,9 @@ class RotationProduct:
             t = np.clip(t + step, lo, hi)
             if np.all(np.abs(step) <= 1e-13 * max(1.0, abs(lo), abs(hi))):
                 break
-        better = rotation_angle(p, self._pointwise(t).q) <= rotation_angle(p, self._pointwise(first).q)
+        if first_angle is None:
+            return t
+        better = rotation_angle(p, self._pointwise(t).q) <= first_angle
         return np.where(better, t, first)
 
     def _pointwise(self, t: Floats) -> ExpProduct:

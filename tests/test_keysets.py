@@ -74,6 +74,13 @@ def test_one_circle_keys_lie_on_one_small_circle_that_is_not_great():
     assert case.truth is not None and case.truth.shape == (2401, 4)
 
 
+def test_antipodal_arc_keys_are_off_the_great_circle_with_key_0_between_keys_1_and_2():
+    k = hard_keys()["antipodal_arcs"].keys
+    assert np.linalg.svd(k, compute_uv=False)[-2] > 1e-4  # not on one great circle (a 2-plane through 0)
+    angle = lambda a, b: np.arccos(np.clip(abs(np.dot(a, b)), 0, 1))  # noqa: E731
+    assert angle(k[1], k[0]) + angle(k[0], k[2]) == pytest.approx(angle(k[1], k[2]), abs=1e-5)
+
+
 def test_small_circle_refuses_non_orthonormal_frames():
     e = np.eye(4)
     with pytest.raises(ValueError, match="orthonormal"):
