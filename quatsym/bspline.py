@@ -136,7 +136,7 @@ def _solve_block_tridiagonal(jac: Floats, rhs: Floats) -> Floats:
         x[-1] = d_prime[-1]
         for k in range(n - 2, -1, -1):
             x[k] = d_prime[k] - c_prime[k] @ x[k + 1]
-        if np.linalg.norm(jac @ x.ravel() - rhs.ravel()) <= 1e-10 * max(np.linalg.norm(rhs), 1e-300):
+        if np.linalg.norm(jac @ x.ravel() - rhs.ravel()) <= 1e-10 * max(float(np.linalg.norm(rhs)), 1e-300):
             return x
     except np.linalg.LinAlgError:
         pass
