@@ -123,3 +123,11 @@ def test_bad_input_is_refused():
         CumulativeBSpline(KEYS[0]).angular_velocity(0.5, "world")
     with pytest.raises(ValueError, match="tol must be a positive float"):
         CumulativeBSpline(KEYS[0], tol=0.0)
+
+
+def test_two_keys_give_slerp_at_constant_speed():
+    keys = qn.exp(np.array([[0.0, 0, 0], [0.2, 0.3, 0]]))
+    c = CumulativeBSpline(keys, [1.0, 3.0])
+    t = np.linspace(1, 3, 9)
+    assert rotation_angle(c(t), qn.slerp(keys[0], keys[1], (t - 1) / 2)).max() < 1e-12
+    assert np.allclose(c.angular_acceleration(t), 0, atol=1e-12)
