@@ -24,7 +24,7 @@ from .methods import Method
 
 Floats = NDArray[np.float64]
 
-__all__ = ["Locality", "locality", "segment_distance"]
+__all__ = ["Locality", "key_locality", "segment_distance"]
 
 
 def segment_distance(n_keys: int, index: int) -> NDArray[np.intp]:
@@ -39,7 +39,7 @@ def segment_distance(n_keys: int, index: int) -> NDArray[np.intp]:
 
 @dataclass(frozen=True)
 class Locality:
-    """The effect of turning one key (from :func:`locality`).
+    """The effect of turning one key (from :func:`key_locality`).
 
     Attributes
     ----------
@@ -56,7 +56,7 @@ class Locality:
     reach: int
 
 
-def locality(
+def key_locality(
     method: Method,
     keys: ArrayLike,
     times: ArrayLike,
@@ -74,9 +74,9 @@ def locality(
     >>> from quatsym.methods import METHODS
     >>> from quatsym.keysets import stratified_keys
     >>> keys = stratified_keys(count=1, n_keys=9, seed=3).keys[1, 1, 0]
-    >>> locality(METHODS["slerp"], keys, np.arange(9.0), 4).reach
+    >>> key_locality(METHODS["slerp"], keys, np.arange(9.0), 4).reach
     1
-    >>> locality(METHODS["squad"], keys, np.arange(9.0), 4).reach
+    >>> key_locality(METHODS["squad"], keys, np.arange(9.0), 4).reach
     2
     """
     k = np.asarray(keys, dtype=float)

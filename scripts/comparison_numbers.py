@@ -16,7 +16,7 @@ import numpy as np
 
 from quatsym.convergence import convergence_study
 from quatsym.keysets import hard_keys, stratified_keys
-from quatsym.locality import locality
+from quatsym.locality import key_locality
 from quatsym.methods import METHODS
 from quatsym.motions import RotationProduct, random_motions
 from quatsym.sweeps import evaluation_cost, gallery_table, stratified_sweep
@@ -107,7 +107,7 @@ def main() -> None:
     reach: dict[str, list[int]] = {}
     decay: dict[str, list[float]] = {}
     for name, method in METHODS.items():
-        results = [locality(method, k, np.arange(13.0), 6) for k in loc_keys]
+        results = [key_locality(method, k, np.arange(13.0), 6) for k in loc_keys]
         reach[name] = [r.reach for r in results]
         prof = np.array([[r.profile[r.distance == d].max() for d in range(5)] for r in results])
         decay[name] = np.median(prof, axis=0).round(4).tolist()

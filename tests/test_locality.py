@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quatsym.keysets import stratified_keys
-from quatsym.locality import locality, segment_distance
+from quatsym.locality import key_locality, segment_distance
 from quatsym.methods import METHODS
 
 KEYS = stratified_keys(count=1, n_keys=11, seed=4).keys[1, 1, 0]
@@ -13,7 +13,7 @@ TIMES = np.arange(11.0)
 
 @pytest.mark.parametrize("name,reach", [("slerp", 1), ("squad", 2), ("bezier", 2), ("blend", 2)])
 def test_local_methods_move_only_the_segments_near_the_key(name, reach):
-    r = locality(METHODS[name], KEYS, TIMES, 5)
+    r = key_locality(METHODS[name], KEYS, TIMES, 5)
     assert r.reach == reach
     assert np.all(r.profile[r.distance >= reach] < 1e-9)
     assert np.all(r.profile[r.distance == 0] > 0.5)
@@ -21,7 +21,7 @@ def test_local_methods_move_only_the_segments_near_the_key(name, reach):
 
 @pytest.mark.parametrize("name", ["rotation_spline", "bspline"])
 def test_global_splines_move_every_segment_with_geometric_decay(name):
-    r = locality(METHODS[name], KEYS, TIMES, 5)
+    r = key_locality(METHODS[name], KEYS, TIMES, 5)
     assert r.reach >= 5
     by_distance = np.array([r.profile[r.distance == d].max() for d in range(1, 5)])
     ratios = by_distance[1:] / by_distance[:-1]
@@ -32,6 +32,6 @@ def test_segment_distance_and_bad_index():
     assert segment_distance(5, 0).tolist() == [0, 1, 2, 3]
     assert segment_distance(5, 4).tolist() == [3, 2, 1, 0]
     with pytest.raises(ValueError, match="index must be a key index"):
-        locality(METHODS["slerp"], KEYS, TIMES, 11)
+        key_locality(METHODS["slerp"], KEYS, TIMES, 11)
     with pytest.raises(ValueError, match="angle must be a positive"):
-        locality(METHODS["slerp"], KEYS, TIMES, 3, angle=0.0)
+        key_locality(METHODS["slerp"], KEYS, TIMES, 3, angle=0.0)
