@@ -10,7 +10,8 @@ measured, vectorized over the sequences of a cell:
   piecewise slerp (the sum of the key-to-key angles) — 1 is the shortest;
 * ``excursion`` — the largest distance of the curve from the key-to-key
   great-circle arcs (:func:`quatsym.shape.directed_distances` with the keys as
-  the samples), timing factored out, rad;
+  the samples), timing factored out, rad; beside it ``slerp_distance``, the
+  largest distance from piecewise slerp at *equal t* (timing included), rad;
 * ``energy`` ∫|ω′|² inside the segments, ``max_jump`` the largest |Δω| at a
   key, ``fair_energy`` E_ε with the jumps counted (:mod:`quatsym.energy`);
 * ``peak_speed`` max |ω|.
@@ -30,8 +31,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from .energy import DEFAULT_EPSILON, fair_energy
 from .keysets import HardKeys, StratifiedKeys, step_and_turn
-from .measures import curve_measures
+from .measures import curve_measures, rotation_angle
 from .methods import METHODS, Curve, Method
+from .numeric import slerp
 from .shape import directed_distances
 
 Floats = NDArray[np.float64]
@@ -47,7 +49,16 @@ __all__ = [
 ]
 
 #: the measures of :func:`measure_samples`, in table order.
-MEASURES = ("path_length", "path_ratio", "excursion", "energy", "max_jump", "fair_energy", "peak_speed")
+MEASURES = (
+    "path_length",
+    "path_ratio",
+    "excursion",
+    "slerp_distance",
+    "energy",
+    "max_jump",
+    "fair_energy",
+    "peak_speed",
+)
 
 
 def segment_samples(curve: Curve, times: ArrayLike, m: int = 16) -> Floats:
@@ -80,7 +91,7 @@ def measure_samples(samples: ArrayLike, keys: ArrayLike, epsilon: float = DEFAUL
     >>> keys = np.array([[1.0, 0, 0, 0], [np.cos(0.3), np.sin(0.3), 0, 0], [np.cos(0.3), 0, np.sin(0.3), 0]])
     >>> q = segment_samples(METHODS["slerp"](keys, np.arange(3.0)), np.arange(3.0), 8)
     >>> r = measure_samples(q, keys)
-    >>> float(r["path_ratio"].round(12)), float(r["excursion"]) < 1e-7, float(r["energy"]) < 1e-20
+    >>> float(r["path_ratio"].round(12)), float(r["excursion"]) < 1e-7, float(r["slerp_distance"]) < 1e-12
     (1.0, True, True)
     """
     q = np.asarray(samples, dtype=float)
@@ -91,6 +102,8 @@ def measure_samples(samples: ArrayLike, keys: ArrayLike, epsilon: float = DEFAUL
     flat_q = q.reshape((-1,) + q.shape[-3:])
     flat_k = k.reshape((-1,) + k.shape[-2:])
     excursion = np.array([directed_distances(a.reshape(-1, 4), b).max() for a, b in zip(flat_q, flat_k, strict=True)])
+    s = np.arange(q.shape[-2]) / (q.shape[-2] - 1)
+    chain = slerp(k[..., :-1, None, :], k[..., 1:, None, :], s)  # piecewise slerp at the same t
     steps = step_and_turn(k)[0].sum(axis=-1)
     path = c.path_length.sum(axis=-1)
     jumps = c.velocity_jump
@@ -98,6 +111,7 @@ def measure_samples(samples: ArrayLike, keys: ArrayLike, epsilon: float = DEFAUL
         "path_length": path,
         "path_ratio": path / steps,
         "excursion": excursion.reshape(lead),
+        "slerp_distance": rotation_angle(q, chain).max(axis=(-2, -1)),
         "energy": e.smooth,
         "max_jump": jumps.max(axis=-1) if jumps.shape[-1] else np.zeros(lead),
         "fair_energy": e.total,

@@ -25,6 +25,9 @@ def test_small_stratified_sweep_has_every_cell_and_the_smooth_methods_beat_slerp
     st = sw.statistics("fair_energy", relative_to="slerp")
     assert np.all(st["median"][1:] < 1) and np.all(st["median"][0] == 1)
     assert np.all(st["worst"] >= st["p95"]) and np.all(st["p95"] >= st["median"])
+    # the nearest point of the slerp chain is never farther than its point at the same t
+    assert np.all(sw.values["excursion"] <= sw.values["slerp_distance"] + 1e-12)
+    assert np.all(sw.values["slerp_distance"][0] < 1e-12)
     worst = st["worst_index"][2]
     ratio = sw.values["fair_energy"][2] / sw.values["fair_energy"][0]
     assert np.allclose(np.take_along_axis(ratio, worst[..., None], -1)[..., 0], st["worst"][2])
