@@ -78,6 +78,7 @@ of real numbers (a string, ``None``, a complex number) raises ``TypeError``.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -86,29 +87,36 @@ from numpy.typing import ArrayLike, NDArray
 from sympy.algebras.quaternion import Quaternion
 
 from . import numeric
-from .algebra import as_quaternion, components, require_unit, to_array
-from .algebra import dot as exact_dot
+from .algebra import components
 from .circle import CIRCLE_TOLERANCE, Circle, CircleCase, _float_circles, circle_through
-from .interpolation import as_keys, as_parameter, shortest_path_keys
+from .interpolation import (
+    EXTRAPOLATE,
+    angular_acceleration_of,
+    angular_velocity_of,
+    locate_parameter,
+    segment_of,
+)
 from .interpolation import slerp as exact_slerp
+from .keys import parse_keys
 from .kinds import (
-    Kind,
     QuaternionLike,
     Scalar,
-    describe,
-    kind_of,
     require_exact_or_symbolic,
-    require_flag,
     require_single_parameter,
 )
 
 Floats = NDArray[np.float64]
-#: A map ``(s, beta, theta, side) → (τ, dτ/ds)`` (see :data:`PARAMETRIZATIONS`).
-Parametrization = Callable[[Any, Any, Any, str], tuple[Any, Any]]
+#: A map ``(s, beta, theta, side, share) → (τ, dτ/ds)`` (see :data:`PARAMETRIZATIONS`).
+Parametrization = Callable[..., tuple[Any, Any]]
 
 __all__ = [
     "ANTIPODAL_TOLERANCE",
+    "ARC_ANGLE_LIMIT",
     "CircularBlend",
+    "FALLBACKS",
+    "Fallback",
+    "HOLD_RATIO",
+    "MAX_SPAN",
     "END_CONDITIONS",
     "PARAMETRIZATIONS",
     "linear_parametrization",
@@ -117,12 +125,14 @@ __all__ = [
 ]
 
 
-def linear_parametrization(s: Any, beta: Any, theta: Any, side: str) -> tuple[Any, Any]:
+def linear_parametrization(s: Any, beta: Any, theta: Any, side: str, share: Any = None) -> tuple[Any, Any]:
     """τ(s) = (1 − s)β + sθ on the left arc, τ(s) = sβ on the right arc; returns (τ, dτ/ds).
 
     ``side`` is ``"left"`` (the circle through the key before, from its β to
     its θ) or ``"right"`` (the circle through the key after, from 0 to its β).
-    Works on numpy arrays and on sympy expressions alike.
+    ``share`` (the circle's share of time on its first arc, see
+    :func:`c1_parametrization`) is ignored.  Works on numpy arrays and on
+    sympy expressions alike.
 
     >>> linear_parametrization(0.5, 1.0, 3.0, "left")
     (2.0, 2.0)
@@ -192,13 +202,16 @@ def rational_quadratic(s: Any, a: Any, b: Any) -> tuple[Any, Any]:
     return phi, dphi
 
 
-def c1_parametrization(s: Any, beta: Any, theta: Any, side: str) -> tuple[Any, Any]:
-    """τ(s) = β + (θ − β) φ(s; θ/(2(θ − β)), 1) on the left arc, β φ(s; 1, θ/(2β)) on the right.
+def c1_parametrization(s: Any, beta: Any, theta: Any, side: str, share: Any = None) -> tuple[Any, Any]:
+    """τ(s) = β + (θ − β) φ(s; θ(1 − w)/(θ − β), 1) on the left arc, β φ(s; 1, θw/β) on the right.
 
-    Returns ``(τ, dτ/ds)``; φ is :func:`rational_quadratic`.  The ends are
+    Returns ``(τ, dτ/ds)``; φ is :func:`rational_quadratic`; ``w = share``
+    (default 1/2) is the circle's share of time on its first arc,
+    ``hⱼ/(hⱼ + hⱼ₊₁)`` for segment durations hⱼ, hⱼ₊₁.  The ends are
     those of :func:`linear_parametrization` (left: β → θ, right: 0 → β), and
-    both arcs on a circle pass its middle key ``c(β)`` at the same rate
-    ``dτ/ds = θ/2`` (right arc at s = 1, left arc at s = 0).  Since a blend's
+    both arcs on a circle pass its middle key ``c(β)`` at the same rate in
+    time, ``dτ/dt = θ/(hⱼ + hⱼ₊₁)`` (for w = 1/2 and unit durations ``dτ/ds =
+    θ/2``: right arc at s = 1, left arc at s = 0).  Since a blend's
     one-sided derivatives at knot ``kᵢ`` are ``τ′ · cᵢ₋₁′(βᵢ₋₁)`` of exactly
     these two arcs, the blend becomes C¹ (``CircularBlend(keys,
     parametrization="c1")``).  φ is monotone, so τ never leaves the arc; for
@@ -250,10 +263,12 @@ def c1_parametrization(s: Any, beta: Any, theta: Any, side: str) -> tuple[Any, A
     _require_positive(beta, "beta")
     _require_positive(theta - beta, "theta - beta")
     if side == "left":
-        phi, dphi = rational_quadratic(s, theta / (2 * (theta - beta)), 1)
+        a = theta / (2 * (theta - beta)) if share is None else theta * (1 - share) / (theta - beta)
+        phi, dphi = rational_quadratic(s, a, 1)
         return beta + (theta - beta) * phi, (theta - beta) * dphi
     if side == "right":
-        phi, dphi = rational_quadratic(s, 1, theta / (2 * beta))
+        b = theta / (2 * beta) if share is None else theta * share / beta
+        phi, dphi = rational_quadratic(s, 1, b)
         return beta * phi, beta * dphi
     raise ValueError(f"side must be 'left' or 'right', got {side!r}")
 
@@ -300,132 +315,223 @@ def _phantom_circle(p: Floats, q: Floats, first: bool) -> tuple[Floats, float, f
     return cuv, omega, 2 * omega
 
 
-_f = numeric.slerp_weight  # sin(cΩ)/sin Ω, the slerp weight
+def _tangents(p: Floats, q: Floats) -> tuple[Floats, Floats]:
+    """Ω = ∠(p, q) and the unit tangent e at p towards q (rows; e = 0 where p = q).
 
-#: the two arcs L, R of a segment count as antipodal (slerp refused) when
-#: |L + R| ≤ this: the bound of :func:`quatsym.numeric.slerp` (the same object).
+    >>> om, e = _tangents(np.array([[1., 0, 0, 0]]), np.array([[0., 1, 0, 0]]))
+    >>> float(om[0]), e[0] + 0.0
+    (1.5707963267948966, array([0., 1., 0., 0.]))
+    """
+    d = q - p
+    omega = 2 * np.arctan2(np.linalg.norm(d, axis=-1), np.linalg.norm(p + q, axis=-1))
+    e = d - np.sum(d * p, axis=-1, keepdims=True) * p
+    ne = np.linalg.norm(e, axis=-1, keepdims=True)
+    e = np.where(ne > 0, e / np.where(ne > 0, ne, 1.0), 0.0)
+    return omega, e
+
+
+def _great_circle(p: Floats, e: Floats, start: Floats) -> Floats:
+    """Tables (m, 3, 4) of C(τ) = cos(τ − start) p + sin(τ − start) e = 0 + cos τ u + sin τ v."""
+    c, s = np.cos(start)[:, None], np.sin(start)[:, None]
+    return np.stack([np.zeros_like(p), c * p - s * e, s * p + c * e], axis=1)
+
+
+#: What the options ``hold=``, ``flat=``, ``reversal=``, ``antipodal=`` accept.
+FALLBACKS = ("slerp", "raise")
+
+#: A side kᵢ → kᵢ₊₁ is a **hold** when its chord is at most this times the longer
+#: neighbouring chord, or at most 1000 × the keys' rounding level (:attr:`quatsym.keys.Keys.noise`).
+HOLD_RATIO = 1e-3
+
+#: An arc whose circle parameter spans more than this (rad) goes the long way
+#: round its circle: the triple is a **reversal** (its outer angle exceeds 135°).
+MAX_SPAN = 1.5 * np.pi
+
+#: The two arcs of a segment may not be farther apart than this angle (rad), on a
+#: grid of 65 values of s with a Lipschitz margin (else: an **antipodal** segment).
+ARC_ANGLE_LIMIT = 0.9 * np.pi
+
+_GRID = np.linspace(0.0, 1.0, 65)
+
+#: the two arcs L, R of a segment count as antipodal when |L + R| ≤ this: the bound of
+#: :func:`quatsym.numeric.slerp` (the same object).  Construction keeps every segment's
+#: arcs within :data:`ARC_ANGLE_LIMIT` of each other, far from it.
 ANTIPODAL_TOLERANCE = numeric.ANTIPODAL_TOLERANCE
 
-#: ⟨L, R⟩ below −1 + this: |L + R| (and Ω) are recomputed from L and R
-#: themselves, since 1 + ⟨L, R⟩ from the Gram matrix has absolute error ~1e-16.
-_NEAR_ANTIPODAL_DOT = 1e-6
+
+def _rq(s: Floats, a: Floats, b: Floats) -> tuple[Floats, Floats]:
+    """:func:`rational_quadratic` without its checks (a, b > 0 by construction)."""
+    m = s * (1 - s)
+    den = 1 + (a + b - 2) * m
+    return (s * s + a * m) / den, (b * s * s + 2 * m + a * (1 - s) ** 2) / (den * den)
 
 
-def _require_not_antipodal(sum_norm: ArrayLike) -> None:
-    """Raise ValueError if any |L + R| (``sum_norm``) is ≤ :data:`ANTIPODAL_TOLERANCE`.
+@dataclass(frozen=True)
+class Fallback:
+    """One decision taken at construction: arcs replaced by great-circle arcs, and why.
 
-    >>> _require_not_antipodal(np.array([1.0, 2e-9]))
-    >>> _require_not_antipodal(np.array([1.0, 1e-10]))
-    Traceback (most recent call last):
-    ...
-    ValueError: the two arcs of a segment are antipodal at some s (|L + R| <= 1e-09): slerp is not unique
+    Attributes
+    ----------
+    reason : ``"hold"``, ``"flat"``, ``"reversal"`` or ``"antipodal"`` (the table of
+        :class:`CircularBlend`).
+    keys : the indices (in the user's sequence) of the keys concerned.
+    segments : the segments whose arcs were replaced.
     """
-    sum_norm = np.asarray(sum_norm)
-    bad = sum_norm <= ANTIPODAL_TOLERANCE
-    if np.any(bad):
-        raise ValueError(
-            "the two arcs of a segment are antipodal at some s "
-            f"(|L + R| <= {ANTIPODAL_TOLERANCE:g}): "
-            "slerp is not unique"
-        )
+
+    reason: str
+    keys: tuple[int, ...]
+    segments: tuple[int, ...]
+
+    def __str__(self) -> str:
+        ks = ", ".join(map(str, self.keys))
+        ss = ", ".join(map(str, self.segments))
+        return f"{self.reason} at keys {ks}: segment(s) {ss} use great-circle arcs"
 
 
-def _df_dc(c: Any, om: Floats) -> Floats:
-    """∂/∂c [sin(cΩ)/sin Ω] = cos(cΩ) Ω / sin Ω."""
-    return np.cos(c * om) / np.sinc(om / np.pi)
-
-
-def _df_dom(c: Any, om: Floats) -> Floats:
-    """∂/∂Ω [sin(cΩ)/sin Ω]; a two-term series below Ω = 1e-2 (no cancellation)."""
-    small = om < 1e-2
-    o = np.where(small, 1.0, om)
-    direct = (c * np.cos(c * o) * np.sin(o) - np.sin(c * o) * np.cos(o)) / np.sin(o) ** 2
-    series = c * ((1 - c**2) * om / 3 + 4 * (7 / 360 - c**2 / 36 + c**4 / 120) * om**3)
-    return np.where(small, series, direct)
+_REMEDY = {
+    "hold": "a repeated or nearly repeated key (a hold); pass hold='slerp' (the default) to blend it "
+    "as a pause, or remove the repeat",
+    "flat": "three keys on (or within rounding of) one great circle; pass flat='slerp' (the default) "
+    "for the great-circle limit",
+    "reversal": "the keys turn back (a nod or an A-B-A swing): the circle through them goes the long way "
+    "round; pass reversal='slerp' (the default) for great-circle arcs there, or add a key at the turn",
+    "antipodal": "the two arcs of the segment come close to antipodal; pass antipodal='slerp' (the "
+    "default) for a slerp segment, or add a key in the segment",
+}
 
 
 class CircularBlend:
-    """B(t) on [0, n−1]: Bᵢ(s) = Slerp(Lᵢ(s), Rᵢ(s); s) on segment i, s = t − i.
+    """B(t) on [t₀, tₙ₋₁]: Bᵢ(s) = Slerp(Lᵢ(s), Rᵢ(s); s) on segment i, s = (t − tᵢ)/(tᵢ₊₁ − tᵢ).
+
+    Every input class is decided at construction (never at evaluation; a
+    constructed curve evaluates every t of its domain without raising):
+
+    ========================  ====================================================  ==============
+    input class               what the curve does (option, default)                 with "raise"
+    ========================  ====================================================  ==============
+    generic keys              the circle arcs of the method; G¹ (C¹ with "c1")      —
+    keys far apart            the same; consecutive keys with ``|kᵢ + kᵢ₊₁| ≤ 1e-9``  always refused
+                              (the same rotation) are refused: remedy
+                              ``shortest_path=True``
+    hold / near-duplicate     the two circles through the short side are replaced   ValueError
+    (chord ≤ HOLD_RATIO ×     by great-circle arcs: a pause, C⁰ at its keys
+    a neighbour, or ≤ 1000 ×  (``hold="slerp"``); an exact repeat is constant
+    the dtype's rounding)
+    near-collinear / dense    the great-circle limit of the circle: the two arcs    ValueError
+    (sin φ ≤ ∛(noise/chord))  become slerp arcs, speeds matched; the tangent turns
+                              by φ (``flat="slerp"``)
+    reversal, nod, A–B–A      the circle would go the long way round (an arc        ValueError
+    (an arc spans > MAX_SPAN  spanning > 270°): its two arcs become slerp arcs,
+    or a flat triple turning  C⁰ at the turning key (``reversal="slerp"``)
+    back)
+    antipodal arcs            the two arcs of a segment would pass within           ValueError
+    (∠(L, R) > 0.9π)          ARC_ANGLE_LIMIT of antipodal: that segment becomes
+                              Slerp(kᵢ, kᵢ₊₁), C⁰ at its ends (``antipodal="slerp"``)
+    ========================  ====================================================  ==============
+
+    ``B.fallbacks`` lists every replacement made (:class:`Fallback`), with the
+    keys by their index in the user's sequence.  Each ``"raise"`` refusal is a
+    ``ValueError`` naming the keys and the remedy.  Path length: every segment
+    of an accepted curve is at most 3.4× (the arc bound
+    ``(MAX_SPAN/2)/sin(MAX_SPAN/2)`` = 3.33) the key-to-key angle plus the
+    blend's deviation (tested on random sequences: ≤ 4× the key-to-key angle,
+    hypothesis test in tests/test_blend_classes.py).
+
+    Outputs are float64 and unit to a few ulps on every path (the formula is
+    unit in exact arithmetic; the rounding is removed by normalizing).
 
     Parameters
     ----------
-    keys : (n, 4) array or a sequence of n unit quaternions (sympy Quaternions
-        or 4-sequences), n ≥ 2.  Exact keys (no floats) additionally allow
-        exact segment expressions (:meth:`segment_expr`); evaluation is
-        always in floats.
+    keys : (n, 4) array (float64, float32 or float16; integers and sympy
+        numbers), a sequence of n unit quaternions (sympy Quaternions or
+        4-sequences), or a scipy ``Rotation`` stack; n ≥ 2
+        (:func:`quatsym.keys.parse_keys`).  Exact keys (no floats)
+        additionally allow exact segment expressions (:meth:`segment_expr`);
+        evaluation is always in floats.
+    times : None (0, 1, …, n − 1) or n strictly increasing key times.
     parametrization : name in :data:`PARAMETRIZATIONS` (default ``"linear"``;
-        ``"c1"`` makes the curve C¹ at the knots, see :func:`c1_parametrization`).
+        ``"c1"`` makes the curve C¹ in t at the knots, for any times, see
+        :func:`c1_parametrization`).
     end_condition : name in :data:`END_CONDITIONS` (default ``"circle"``): the
         rule on the first and last segment (module docstring).
     scalar_first : bool (default True); ``False`` declares 4-sequences and
         array rows as ``(x, y, z, w)`` (scipy's order).
-    shortest_path : bool (default False); ``True`` flips key signs first so
-        that ⟨kᵢ, kᵢ₊₁⟩ ≥ 0 (the same rotations; then ``B(i) = ±kᵢ``).
+    shortest_path : bool or None (default None: True for a scipy Rotation,
+        False otherwise); ``True`` flips key signs first so that
+        ⟨kᵢ, kᵢ₊₁⟩ ≥ 0 (the same rotations; then ``B(tᵢ) = ±kᵢ``).
+    hold, flat, reversal, antipodal : ``"slerp"`` (default) or ``"raise"``,
+        the fallback for each input class of the table.
+    extrapolate : ``"raise"`` (default: t outside the domain, beyond
+        :data:`quatsym.interpolation.END_ULPS` ulps, is a ValueError) or ``"clamp"`` (t is clamped
+        to the domain: B is the end key there, its derivatives 0).
 
     Attributes
     ----------
     keys : float array (n, 4), scalar first (after any ``shortest_path`` flips).
+    times : float array (n,).
+    domain : (t₀, tₙ₋₁).
     circles : tuple of the n − 2 float :class:`~quatsym.circle.Circle` objects
-        (circle j through keys j, j+1, j+2).
+        (circle j through keys j, j+1, j+2; NaN entries for degenerate triples).
+    fallbacks : tuple of :class:`Fallback`.
     exact_keys : tuple of sympy Quaternions, or None for float keys.
 
     Raises
     ------
     ValueError
-        for the keys listed in the module docstring (each message names the
-        keys), an unknown ``parametrization`` or ``end_condition``.
+        for the keys listed in the table and the module docstring (each message
+        names the keys), an unknown option.
     TypeError
-        for sympy Quaternions with ``scalar_first=False``.
+        for unsupported objects (one short line), sympy Quaternions with
+        ``scalar_first=False``.
 
     Examples
     --------
-    >>> h = sympy.Rational(1, 2)
-    >>> B = CircularBlend([(1, 0, 0, 0), (h, h, h, h), (0, 1, 0, 0), (0, 0, 1, 0)])
-    >>> np.allclose(B([0.0, 1.0, 2.0, 3.0]), B.keys)
-    True
-    >>> B(1.5).shape, B(np.linspace(0, 3, 7)).shape
-    ((4,), (7, 4))
-    >>> float(np.linalg.norm(B(0.3)))
-    1.0
+    >>> keys = np.array([[1., 0, 0, 0], [.8, .6, 0, 0], [0, .6, .8, 0], [0, 0, .6, .8]])
+    >>> B = CircularBlend(keys)
+    >>> bool(np.allclose(B([0.0, 1.0, 2.0, 3.0]), keys)), B(1.5).shape, B(np.linspace(0, 3, 7)).shape
+    (True, (4,), (7, 4))
     >>> B(3.5)
     Traceback (most recent call last):
     ...
     ValueError: t must lie in [0, 3]; got values from 3.5 to 3.5
 
-    The end conditions differ on the first and last segment only:
+    A nod (keys 0°, 23°, 6°, 29°, 11° about one axis) turns back at every key:
+    the great-circle arcs replace the long way round.
 
-    >>> keys = np.array([[1., 0, 0, 0], [.8, .6, 0, 0], [0, .6, .8, 0], [0, 0, .6, .8]])
-    >>> R = CircularBlend(keys, end_condition="reflect")
-    >>> bool(np.allclose(R([1.2, 1.7]), CircularBlend(keys)([1.2, 1.7]), atol=1e-15))
-    True
-    >>> S = CircularBlend(keys, end_condition="slerp")
-    >>> bool(np.allclose(S(0.4), numeric.slerp(keys[0], keys[1], 0.4), atol=1e-15))
-    True
-
-    Keys that are the same rotation up to sign, and scalar-last input:
-
-    >>> CircularBlend(np.array([[1., 0, 0, 0], [0, 1, 0, 0], [0, -1, 0, 0]]))
+    >>> nod = np.array([[np.cos(a / 2), 0, 0, np.sin(a / 2)] for a in np.radians([0, 23, 6, 29, 11])])
+    >>> N = CircularBlend(nod)
+    >>> [str(f) for f in N.fallbacks][0]
+    'reversal at keys 0, 1, 2: segment(s) 0, 1 use great-circle arcs'
+    >>> CircularBlend(nod, reversal="raise")
     Traceback (most recent call last):
     ...
-    ValueError: keys[1] and keys[2] are antipodal (keys[2] = -keys[1], ...): the same rotation, ...
-    >>> flipped = keys * np.array([[1], [-1], [1], [-1]])
-    >>> bool(np.allclose(CircularBlend(flipped, shortest_path=True)(1.5), CircularBlend(keys)(1.5)))
-    True
+    ValueError: quatsym.CircularBlend: keys 0, 1, 2: the keys turn back (a nod or an A-B-A swing): ...
+
+    Key times, and scalar-last input:
+
+    >>> T = CircularBlend(keys, times=[0.0, 0.5, 2.0, 2.25], parametrization="c1")
+    >>> T.domain, bool(np.allclose(T(2.0), keys[2]))
+    ((0.0, 2.25), True)
     >>> bool(np.allclose(CircularBlend(np.roll(keys, -1, axis=1), scalar_first=False).keys, keys))
     True
     """
 
     def __init__(
         self,
-        keys: ArrayLike | Sequence[QuaternionLike],
+        keys: ArrayLike | Sequence[QuaternionLike] | Any,
         *,
+        times: ArrayLike | None = None,
         parametrization: str = "linear",
         end_condition: str = "circle",
         scalar_first: bool = True,
-        shortest_path: bool = False,
+        shortest_path: bool | None = None,
+        hold: str = "slerp",
+        flat: str = "slerp",
+        reversal: str = "slerp",
+        antipodal: str = "slerp",
+        extrapolate: str = "raise",
     ) -> None:
-        scalar_first = require_flag(scalar_first, "scalar_first", "quatsym.CircularBlend")
-        shortest_path = require_flag(shortest_path, "shortest_path", "quatsym.CircularBlend")
+        function = "quatsym.CircularBlend"
         if not isinstance(parametrization, str) or parametrization not in PARAMETRIZATIONS:
             raise ValueError(
                 f"unknown parametrization {parametrization!r}; "
@@ -435,107 +541,182 @@ class CircularBlend:
             raise ValueError(
                 f"unknown end_condition {end_condition!r}; choose one of {list(END_CONDITIONS)}"
             )
+        self.options = {}
+        for name, value in (("hold", hold), ("flat", flat), ("reversal", reversal), ("antipodal", antipodal)):
+            if not isinstance(value, str) or value not in FALLBACKS:
+                raise ValueError(f"{function}: {name} must be one of {list(FALLBACKS)}, got {value!r}")
+            self.options[name] = value
+        if not isinstance(extrapolate, str) or extrapolate not in EXTRAPOLATE:
+            raise ValueError(f"{function}: extrapolate must be one of {list(EXTRAPOLATE)}, got {extrapolate!r}")
+        parsed = parse_keys(keys, times=times, scalar_first=scalar_first, shortest_path=shortest_path,
+                            function=function)
+        self.parsed = parsed
         self.parametrization = parametrization
         self.end_condition = end_condition
-        self.shortest_path = bool(shortest_path)
+        self.extrapolate = extrapolate
+        self.shortest_path = parsed.shortest_path
         self._map = PARAMETRIZATIONS[parametrization]
-        self.exact_keys: tuple[Quaternion, ...] | None
-        signs: Sequence[float] | NDArray[np.float64] | None
-        if kind_of(keys) is not Kind.FLOAT:  # exact keys (symbolic ones are refused there)
-            qs, signs = self._exact_input(keys, scalar_first, shortest_path)
-            self.exact_keys = tuple(qs)
-            arr = as_keys(np.array([to_array(q) for q in qs], dtype=float).reshape(-1, 4))
-        else:
-            self.exact_keys = None
-            arr = as_keys(keys, scalar_first=scalar_first, function="quatsym.CircularBlend")
-            signs = None
-            if shortest_path:
-                arr, signs = shortest_path_keys(arr)
-        n = arr.shape[0]
-        gaps = np.linalg.norm(arr[1:] - arr[:-1], axis=1)
-        if np.any(gaps <= CIRCLE_TOLERANCE):
-            i = int(np.flatnonzero(gaps <= CIRCLE_TOLERANCE)[0])
-            note = ""
-            if signs is not None and signs[i] != signs[i + 1]:
-                note = " after the sign flip of shortest_path=True (the same rotation)"
-            raise ValueError(f"consecutive equal keys: keys[{i}] = keys[{i + 1}]{note}")
+        self.exact_keys: tuple[Quaternion, ...] | None = parsed.exact
+        arr = parsed.values
+        self.keys = arr
+        self.n = arr.shape[0]
+        self.times = parsed.times
+        self._h = parsed.durations
         sums = np.linalg.norm(arr[1:] + arr[:-1], axis=1)
         if np.any(sums <= CIRCLE_TOLERANCE):
             i = int(np.flatnonzero(sums <= CIRCLE_TOLERANCE)[0])
             raise ValueError(
                 f"keys[{i}] and keys[{i + 1}] are antipodal (keys[{i + 1}] = -keys[{i}], "
                 f"|keys[{i}] + keys[{i + 1}]| = {sums[i]:.3g} <= {CIRCLE_TOLERANCE:g}): the same "
-                "rotation, between which the blend would make a full turn; remove the repeat "
-                "or put a key between them"
+                "rotation, between which the blend would make a full turn; pass shortest_path=True "
+                "(scipy's rule), remove the repeat or put a key between them"
             )
-        self.keys = arr
-        self.n = n
         self._exact_circles: tuple[Circle, ...] | None = None
         self._circles: tuple[Circle, ...] | None = None
+        self._build(arr)
+
+    # ---------------------------------------------------------------- construction
+
+    def _refuse(self, reason: str, keys: Sequence[int]) -> None:
+        ks = ", ".join(map(str, keys))
+        raise ValueError(f"quatsym.CircularBlend: keys {ks}: {_REMEDY[reason]}")
+
+    def _build(self, k: Floats) -> None:
+        """Classify every side, triple and segment; build the per-segment arc tables."""
+        n, h = self.n, self._h
+        c1 = self.parametrization == "c1"
+        omega, e = _tangents(k[:-1], k[1:])  # per segment: angle, tangent at kᵢ towards kᵢ₊₁
+        chord = np.linalg.norm(k[1:] - k[:-1], axis=1)
+        self._omega, self._e = omega, e
+        noise = self.parsed.noise
+        neighbour = np.zeros(n - 1)
+        if n > 2:
+            neighbour[1:] = chord[:-1]
+            neighbour[:-1] = np.maximum(neighbour[:-1], chord[1:])
+        hold = (chord <= 1000 * noise) | ((neighbour > 0) & (chord <= HOLD_RATIO * neighbour))
+        fallbacks: list[Fallback] = []
+        # per segment i: left and right arc tables (3, 4), τ range [τ0, τ1] and slopes (a, b)
+        m = n - 1
+        seg = np.arange(m)
+        gc = _great_circle(k[:-1], e, np.zeros(m))  # segment i's great circle, C(0) = kᵢ
+        XL, XR = gc.copy(), gc.copy()
+        L0, L1, R0, R1 = np.zeros(m), omega.copy(), np.zeros(m), omega.copy()
+        LA, LB, RA, RB = np.ones(m), np.ones(m), np.ones(m), np.ones(m)
+        # where each arc comes from, for the exact arcs (segment_arcs): ("circle", j, side),
+        # ("great", j, side) (circle j's great-circle limit with "c1") or ("slerp", i, "")
+        self._left_source: list[tuple[str, int, str]] = [("slerp", int(i), "") for i in seg]
+        self._right_source: list[tuple[str, int, str]] = [("slerp", int(i), "") for i in seg]
+        self._circle_class = np.zeros(max(n - 2, 0), dtype=int)  # 0 circle, 1 hold, 2 flat, 3 reversal
         if n >= 3:
-            d = _float_circles(arr[:-2], arr[1:-1], arr[2:], index_offset=0)
+            q0, q1, q2 = k[:-2], k[1:-1], k[2:]
+            v1, v2 = q1 - q0, q2 - q1
+            n1, n2 = chord[:-1], chord[1:]
+            cos_phi = np.sum(v1 * v2, axis=1) / (n1 * n2 + (n1 * n2 == 0))
+            sin_phi = np.sqrt(np.clip(1 - cos_phi**2, 0, 1))
+            dmin = np.minimum(n1, n2)
+            flat_limit = np.cbrt(noise / np.maximum(dmin, noise))
+            is_hold = hold[:-1] | hold[1:]
+            is_flat = ~is_hold & (sin_phi <= flat_limit)
+            d = _float_circles(q0, q1, q2, check=False)
             self._arrays = d
-            # one gather per arc: circle j's (center, u, v) as a (n − 2, 3, 4) table
-            cuv, beta, theta = np.stack([d["center"], d["u"], d["v"]], axis=1), d["beta"], d["theta"]
-            self._offset = 0
-            if end_condition != "circle":  # the phantom circles before and after, as table rows 0, n − 1
-                first = _phantom_circle(arr[0], arr[1], True)
-                last = _phantom_circle(arr[-2], arr[-1], False)
-                cuv = np.concatenate([first[0][None], cuv, last[0][None]])
-                beta = np.concatenate([[first[1]], beta, [last[1]]])
-                theta = np.concatenate([[first[2]], theta, [last[2]]])
-                self._offset = 1
-            self._cuv, self._beta, self._theta = cuv, beta, theta
-            self._segment_tables()
+            beta, theta = d["beta"], d["theta"]
+            with np.errstate(invalid="ignore"):
+                long_way = ~((beta <= MAX_SPAN) & (theta - beta <= MAX_SPAN) & (beta > 0) & (theta > beta))
+            is_rev = ~is_hold & ((is_flat & (cos_phi < 0)) | (~is_flat & long_way))
+            is_flat &= ~is_rev
+            cls = np.where(is_hold, 1, np.where(is_rev, 3, np.where(is_flat, 2, 0)))
+            self._circle_class = cls
+            names = {1: "hold", 2: "flat", 3: "reversal"}
+            for j in np.flatnonzero(cls):
+                reason = names[int(cls[j])]
+                if self.options[reason] == "raise":
+                    self._refuse(reason, (int(j), int(j) + 1, int(j) + 2))
+                fallbacks.append(Fallback(reason, (int(j), int(j) + 1, int(j) + 2), (int(j), int(j) + 1)))
+            w = h[:-1] / (h[:-1] + h[1:])  # circle j's share of time on its first arc
+            ok = cls == 0
+            cuv = np.stack([d["center"], d["u"], d["v"]], axis=1)
+            # circle j: right arc of segment j (0 → β), left arc of segment j + 1 (β → θ)
+            bp = omega[:-1]
+            tp = omega[:-1] + omega[1:]
+            sb = np.where(ok, beta, bp)
+            st = np.where(ok, theta, tp)
+            R1[:-1] = sb
+            L0[1:], L1[1:] = sb, st
+            XR[:-1] = np.where(ok[:, None, None], cuv, gc[:-1])
+            XL[1:] = np.where(ok[:, None, None], cuv, _great_circle(k[1:-1], e[1:], bp))
+            smooth = c1 & ((cls == 0) | (cls == 2))
+            with np.errstate(invalid="ignore", divide="ignore"):
+                RB[:-1] = np.where(smooth, st * w / sb, 1.0)
+                LA[1:] = np.where(smooth, st * (1 - w) / (st - sb), 1.0)
+            for j in range(n - 2):
+                if ok[j] or smooth[j]:
+                    kind = "circle" if ok[j] else "great"
+                    self._right_source[j] = (kind, j, "right")
+                    self._left_source[j + 1] = (kind, j, "left")
+        # end segments
+        ends = [0, m - 1] if self.end_condition == "slerp" or n == 2 else []
+        tables = [XL, XR, L0, L1, R0, R1, LA, LB, RA, RB]
+        for i in ends:
+            self._set_great(tables, i)
+        if self.end_condition == "circle" and n > 2:
+            XL[0], L0[0], L1[0], LA[0], LB[0] = XR[0], R0[0], R1[0], RA[0], RB[0]
+            self._left_source[0] = self._right_source[0]
+            XR[-1], R0[-1], R1[-1], RA[-1], RB[-1] = XL[-1], L0[-1], L1[-1], LA[-1], LB[-1]
+            self._right_source[-1] = self._left_source[-1]
+        elif self.end_condition == "reflect" and n > 2:
+            XL[0], L0[0], L1[0], LA[0], LB[0] = gc[0], 0.0, omega[0], 1.0, 1.0
+            self._left_source[0] = ("slerp", 0, "")
+            XR[-1], R0[-1], R1[-1], RA[-1], RB[-1] = gc[-1], 0.0, omega[-1], 1.0, 1.0
+            self._right_source[-1] = ("slerp", m - 1, "")
+        self._tables = tables
+        self._finish_tables()
+        # antipodal arcs: check every segment on a grid (with a Lipschitz margin)
+        far = self._arc_angle_bound() > ARC_ANGLE_LIMIT
+        for i in np.flatnonzero(far):
+            if self.options["antipodal"] == "raise":
+                self._refuse("antipodal", (int(i), int(i) + 1))
+            fallbacks.append(Fallback("antipodal", (int(i), int(i) + 1), (int(i),)))
+            self._set_great(tables, int(i))
+        if far.any():
+            self._finish_tables()
+        self.fallbacks: tuple[Fallback, ...] = tuple(fallbacks)
 
-    @staticmethod
-    def _exact_input(
-        keys: Any, scalar_first: bool, shortest_path: bool
-    ) -> tuple[list[Quaternion], list[float] | None]:
-        """Exact keys as sympy Quaternions, scalar first, checked; signs flipped if asked.
+    def _set_great(self, tables: list[Floats], i: int) -> None:
+        """Segment i becomes Slerp(kᵢ, kᵢ₊₁; s): both arcs on its great circle, linear."""
+        XL, XR, L0, L1, R0, R1, LA, LB, RA, RB = tables
+        gc = _great_circle(self.keys[i : i + 1], self._e[i : i + 1], np.zeros(1))[0]
+        XL[i], XR[i] = gc, gc
+        L0[i], R0[i], L1[i], R1[i] = 0.0, 0.0, self._omega[i], self._omega[i]
+        LA[i], LB[i], RA[i], RB[i] = 1.0, 1.0, 1.0, 1.0
+        self._left_source[i] = self._right_source[i] = ("slerp", i, "")
 
-        Returns the keys and, for ``shortest_path``, the signs σᵢ = ±1 applied.
+    def _finish_tables(self) -> None:
+        XL, XR = self._tables[0], self._tables[1]
+        self._x6 = np.concatenate([XL, XR], axis=1)
+        self._gram = np.einsum("sic,sjc->sij", XL, XR)
+
+    def _arc_angle_bound(self) -> Floats:
+        """Per segment, a bound on max_s ∠(L(s), R(s)).
+
+        First (len L + len R)/2 (both arcs join kᵢ to kᵢ₊₁, so going round
+        through either end, 2∠(L(s), R(s)) ≤ len L + len R); where that exceeds
+        :data:`ARC_ANGLE_LIMIT`, the maximum on a grid of 65 values of s plus
+        (Δs/2)·1.25·max(|L′| + |R′|).
         """
-        try:
-            rows = list(keys)
-        except TypeError:
-            raise TypeError(
-                f"quatsym.CircularBlend: keys must be a sequence of quaternions (n, 4), got {describe(keys)}"
-            ) from None
-        for i, q in enumerate(rows):
-            if not isinstance(q, Quaternion) and (not hasattr(q, "__len__") or len(q) != 4):
-                raise ValueError(
-                    f"keys must have shape (n, 4) or be sympy Quaternions; keys[{i}] has shape {np.shape(q)}"
-                )
-        qs = []
-        for i, q in enumerate(rows):
-            if not scalar_first:
-                if isinstance(q, Quaternion):
-                    raise TypeError(
-                        "keys: scalar_first=False declares rows (x, y, z, w); sympy Quaternions "
-                        "already name their scalar part, pass them with scalar_first=True"
-                    )
-                c = list(q)
-                if len(c) == 4:
-                    q = (c[3], c[0], c[1], c[2])
-            q = as_quaternion(q)
-            if any(sympy.sympify(c).is_extended_real is False for c in components(q)):
-                raise TypeError(f"keys[{i}] = {q} has a non-real component; components are real numbers")
-            qs.append(require_unit(q, f"keys[{i}]"))
-        for i, q in enumerate(qs):
-            if not all(sympy.sympify(c).is_number for c in components(q)):
-                raise ValueError(f"keys[{i}] = {q} is symbolic; keys must be numeric")
-        if not shortest_path:
-            return qs, None
-        signs = [1.0]
-        for i in range(1, len(qs)):
-            negative = sympy.sympify(exact_dot(qs[i - 1], qs[i])).is_negative
-            if negative is None:  # pragma: no cover - numeric dots of unit keys decide
-                raise ValueError(f"shortest_path: the sign of <keys[{i - 1}], keys[{i}]> is undecided")
-            signs.append(-signs[-1] if negative else signs[-1])
-            if negative:
-                qs[i] = Quaternion(*[-c for c in components(qs[i])])
-        return qs, signs
+        XL, XR, L0, L1, R0, R1 = self._tables[:6]
+        length = 0.5 * (np.linalg.norm(XL[:, 1], axis=1) * np.abs(L1 - L0)
+                        + np.linalg.norm(XR[:, 1], axis=1) * np.abs(R1 - R0))
+        check = np.flatnonzero(length > ARC_ANGLE_LIMIT)
+        if not check.size:
+            return length
+        g = _GRID.size
+        seg = np.repeat(check, g)
+        s = np.tile(_GRID, check.size)
+        a, da, b, db = self._arcs(seg, s)
+        ang = 2 * np.arctan2(np.linalg.norm(a - b, axis=1), np.linalg.norm(a + b, axis=1)).reshape(-1, g)
+        speed = (np.linalg.norm(da, axis=1) + np.linalg.norm(db, axis=1)).reshape(-1, g)
+        length[check] = ang.max(axis=1) + 0.5 * (_GRID[1] - _GRID[0]) * 1.25 * speed.max(axis=1)
+        return length
 
     @property
     def circles(self) -> tuple[Circle, ...]:
@@ -560,124 +741,81 @@ class CircularBlend:
                 )
         return self._circles
 
+    @property
+    def domain(self) -> tuple[float, float]:
+        """(t₀, tₙ₋₁), the key times' range.
+
+        >>> CircularBlend(np.array([[1., 0, 0, 0], [0, 1, 0, 0]]), times=[2, 5]).domain
+        (2.0, 5.0)
+        """
+        return float(self.times[0]), float(self.times[-1])
+
     # ---------------------------------------------------------------- helpers
 
     def __repr__(self) -> str:
         ends = "" if self.end_condition == "circle" else f", end_condition={self.end_condition!r}"
         return f"CircularBlend(n={self.n}, parametrization={self.parametrization!r}{ends})"
 
-    def _locate(self, t: ArrayLike) -> tuple[bool, NDArray[np.intp], Floats]:
-        t, scalar = as_parameter(t, 0, self.n - 1)
-        seg = np.minimum(np.floor(t).astype(int), self.n - 2)
-        return scalar, seg, t - seg
+    def _locate(self, t: ArrayLike) -> tuple[bool, NDArray[np.intp], Floats, Floats, NDArray[np.bool_]]:
+        """(scalar, segment, s, 1/duration, outside) for t (clamped ends; see ``extrapolate``)."""
+        a, scalar, outside = locate_parameter(t, self.times, self.extrapolate)
+        seg, s, inv_h = segment_of(a, self.times)
+        return scalar, seg, s, inv_h, outside
 
     #: samples are processed in chunks of this many (keeps temporaries in cache).
     CHUNK = 8192
 
-    def _circle_arc(self, j: NDArray[np.intp], s: Floats, side: str) -> tuple[Floats, Floats]:
-        """Point and s-derivative on table circle(s) ``j`` at ``τ(s)`` of the given arc side."""
-        tau, dtau = self._map(s, self._beta[j], self._theta[j], side)
-        cuv = self._cuv[j]  # (m, 3, 4)
-        c, si = np.cos(tau)[:, None], np.sin(tau)[:, None]
-        point = cuv[:, 0] + c * cuv[:, 1] + si * cuv[:, 2]
-        velocity = np.asarray(dtau)[..., None] * (-si * cuv[:, 1] + c * cuv[:, 2])
-        return point, velocity
-
-    def _circle_indices(self, seg: NDArray[np.intp]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
-        """Table rows of the left and right circle of segments ``seg``.
-
-        The table holds the n − 2 circles (``end_condition="circle"``) or, for
-        the other end conditions, the phantom circle before them and the one
-        after them too (row offset 1).  End segments of ``"circle"`` get a
-        clipped index whose arc is then replaced (see :meth:`_fold`).
-        """
-        if self._offset:  # rows: phantom before, circles 0 … n − 3, phantom after
-            return seg, seg + 1
-        return np.maximum(seg - 1, 0), np.minimum(seg, self.n - 3)
-
-    def _fold(self, seg: NDArray[np.intp], left: Sequence[Floats], right: Sequence[Floats]) -> None:
-        """End segments with one arc: copy it over the other side (Slerp(X, X; s) = X).
-
-        ``"circle"``: segment 0 keeps its right arc, segment n − 2 its left arc;
-        ``"slerp"``: segment 0 keeps the phantom (left) arc, segment n − 2 the
-        phantom (right) arc; ``"reflect"``: both arcs stay.  ``left`` and
-        ``right`` are sequences of arrays indexed like ``seg``; changed in place.
-        """
-        if self.end_condition == "reflect":
-            return
-        first, last = seg == 0, seg == self.n - 2
-        keep_right = self.end_condition == "circle"
-        for lt, rt in zip(left, right, strict=True):
-            if keep_right:
-                lt[first], rt[last] = rt[first], lt[last]
-            else:
-                rt[first], lt[last] = lt[first], rt[last]
-
-    def _segment_tables(self) -> None:
-        """Per segment i: the six vectors (c, u, v) of its left and right circle, (n − 1, 6, 4),
-        and their Gram matrix G = X_L X_Rᵀ, (n − 1, 3, 3), so that with
-        α = (1, cos τ_L, sin τ_L), γ = (1, cos τ_R, sin τ_R):
-        L = αᵀ X_L, R = γᵀ X_R and ⟨L, R⟩ = αᵀ G γ.  End segments with one arc
-        (:meth:`_fold`) have that circle on both sides.
-        """
-        seg = np.arange(self.n - 1)
-        left, right = self._circle_indices(seg)
-        xl, xr = self._cuv[left].copy(), self._cuv[right].copy()
-        self._fold(seg, [xl], [xr])
-        self._x6 = np.concatenate([xl, xr], axis=1)
-        self._gram = np.einsum("sic,sjc->sij", xl, xr)
-
-    def _taus(self, seg: NDArray[np.intp], s: Floats) -> tuple[Floats, Floats]:
-        """Circle parameters (τ_L, τ_R) of segments ``seg`` at ``s``, end segments folded."""
-        jl, jr = self._circle_indices(seg)
-        tau_l, _ = self._map(s, self._beta[jl], self._theta[jl], "left")
-        tau_r, _ = self._map(s, self._beta[jr], self._theta[jr], "right")
-        tau_l, tau_r = np.asarray(tau_l, dtype=float), np.asarray(tau_r, dtype=float)
-        self._fold(seg, [tau_l], [tau_r])
-        return tau_l, tau_r
+    def _taus(self, seg: NDArray[np.intp], s: Floats) -> tuple[Floats, Floats, Floats, Floats]:
+        """Circle parameters (τ_L, τ_R) of segments ``seg`` at ``s`` and their s-derivatives."""
+        XL, XR, L0, L1, R0, R1, LA, LB, RA, RB = self._tables
+        l0, lspan, r0, rspan = L0[seg], L1[seg] - L0[seg], R0[seg], R1[seg] - R0[seg]
+        if self.parametrization == "linear":
+            return l0 + s * lspan, r0 + s * rspan, lspan, rspan
+        pl, dpl = _rq(s, LA[seg], LB[seg])
+        pr, dpr = _rq(s, RA[seg], RB[seg])
+        return l0 + lspan * pl, r0 + rspan * pr, lspan * dpl, rspan * dpr
 
     def _arcs(self, seg: NDArray[np.intp], s: Floats) -> tuple[Floats, Floats, Floats, Floats]:
-        """(L, L′, R, R′) of segments ``seg`` at ``s`` (arrays (m, 4)).
-
-        Segment i: left arc on circle i − 1, right arc on circle i (phantom
-        circles for i − 1 = −1 and i = n − 2 with ``"reflect"``/``"slerp"``);
-        end segments with one arc use it for both (:meth:`_fold`).
-        """
-        jl, jr = self._circle_indices(seg)
-        a, da = self._circle_arc(jl, s, "left")
-        b, db = self._circle_arc(jr, s, "right")
-        self._fold(seg, [a, da], [b, db])
+        """(L, dL/ds, R, dR/ds) of segments ``seg`` at ``s`` (arrays (m, 4))."""
+        tl, tr, dtl, dtr = self._taus(seg, s)
+        x6 = self._x6[seg]
+        cl, sl, cr, sr = np.cos(tl)[:, None], np.sin(tl)[:, None], np.cos(tr)[:, None], np.sin(tr)[:, None]
+        a = x6[:, 0] + cl * x6[:, 1] + sl * x6[:, 2]
+        da = np.asarray(dtl)[:, None] * (-sl * x6[:, 1] + cl * x6[:, 2])
+        b = x6[:, 3] + cr * x6[:, 4] + sr * x6[:, 5]
+        db = np.asarray(dtr)[:, None] * (-sr * x6[:, 4] + cr * x6[:, 5])
         return a, da, b, db
 
-    def _chunks(self, t: ArrayLike, evaluate: Callable[[NDArray[np.intp], Floats], Floats]) -> Floats:
-        scalar, seg, s = self._locate(t)
+    def _chunks(self, t: ArrayLike, evaluate: Callable[[NDArray[np.intp], Floats, Floats], Floats],
+                order: int) -> Floats:
+        scalar, seg, s, inv_h, outside = self._locate(t)
         out = np.empty((s.size, 4))
         for k in range(0, s.size, self.CHUNK):  # a loop over chunks, not samples
             sl = slice(k, k + self.CHUNK)
-            out[sl] = evaluate(seg[sl], s[sl])
+            out[sl] = evaluate(seg[sl], s[sl], inv_h[sl])
+        if order and outside.any():
+            out[outside] = 0.0
         return out[0] if scalar else out
 
     # ---------------------------------------------------------------- evaluation
 
     def __call__(self, t: ArrayLike) -> Floats:
-        """B(t): shape (4,) for a float t, (m, 4) for t of shape (m,).
+        """B(t): shape (4,) for a float t, (m, 4) for t of shape (m,); float64, unit to a few ulps.
 
         >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]))
         >>> np.round(B(2.0), 12) + 0.0
         array([0., 0., 1., 0.])
         """
-        return self._chunks(t, self._value)
+        return self._chunks(t, self._value, 0)
 
-    def _value(self, seg: NDArray[np.intp], s: Floats) -> Floats:
+    def _value(self, seg: NDArray[np.intp], s: Floats, inv_h: Floats) -> Floats:
         """Slerp(L, R; s) = a L + b R with the weights of :func:`quatsym.numeric.slerp_weights`.
 
-        ⟨L, R⟩ comes from the segment's Gram matrix (see :meth:`_segment_tables`),
-        so L and R are never formed: B = (a α, b γ) · X₆ — the same formula as
+        ⟨L, R⟩ comes from the segment's Gram matrix, so L and R are never
+        formed: B = (a α, b γ) · X₆ — the same formula as
         ``numeric.slerp(L, R, s)``, with fewer passes over the samples.
         """
-        if self.n == 2:
-            return numeric.slerp(self.keys[0], self.keys[1], s)
-        tau_l, tau_r = self._taus(seg, s)
+        tau_l, tau_r, _, _ = self._taus(seg, s)
         m = s.size
         alpha = np.empty((m, 6))
         alpha[:, 0] = 1.0
@@ -697,23 +835,17 @@ class CircularBlend:
         # cos(Ω/2) = |L + R|/2 = √((1 + ⟨L, R⟩)/2), sin(Ω/2) = |L − R|/2 = √((1 − ⟨L, R⟩)/2)
         nd = np.sqrt(np.clip(1.0 - dot, 0.0, None))
         ns = np.sqrt(np.clip(1.0 + dot, 0.0, None))
-        near = np.flatnonzero(dot < -1.0 + _NEAR_ANTIPODAL_DOT)
-        if near.size:  # rare: form L and R there, |L ± R| directly (no cancellation in 1 + dot)
-            x6 = self._x6[seg[near]]
-            lv = np.einsum("mk,mkc->mc", alpha[near, :3], x6[:, :3])
-            rv = np.einsum("mk,mkc->mc", alpha[near, 3:], x6[:, 3:])
-            nd[near] = np.linalg.norm(lv - rv, axis=1) / np.sqrt(2.0)
-            ns[near] = np.linalg.norm(lv + rv, axis=1) / np.sqrt(2.0)
-            _require_not_antipodal(ns[near] * np.sqrt(2.0))
         omega = 2.0 * np.arctan2(nd, ns)
         a, b = numeric.slerp_weights(omega, s)
         alpha[:, :3] *= a[:, None]
         alpha[:, 3:] *= b[:, None]
         if groups is None:
-            return np.einsum("mk,mkc->mc", alpha, self._x6[seg])
-        out = np.empty((m, 4))
-        for i, lo, hi in groups:
-            out[lo:hi] = alpha[lo:hi] @ self._x6[i]
+            out = np.einsum("mk,mkc->mc", alpha, self._x6[seg])
+        else:
+            out = np.empty((m, 4))
+            for i, lo, hi in groups:
+                out[lo:hi] = alpha[lo:hi] @ self._x6[i]
+        out /= np.sqrt(np.einsum("mc,mc->m", out, out))[:, None]
         return out
 
     #: a run-per-segment evaluation pays off when runs average at least this many samples.
@@ -728,21 +860,20 @@ class CircularBlend:
         return [(int(seg[lo]), int(lo), int(hi)) for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)]
 
     def derivative(self, t: ArrayLike) -> Floats:
-        """dB/dt, analytic: the chain rule through slerp and the circle parametrization.
+        """dB/dt, the derivative of the quaternion (not ω), analytic: the chain rule through slerp.
 
         With ``a = Lᵢ(s)``, ``b = Rᵢ(s)`` and ``Ω = ∠(a, b)``, the same curve
         as ``Slerp(a, b; s)`` is ``f(1−s, Ω) a + f(s, Ω) b`` with
         ``f(c, Ω) = sin(cΩ)/sin Ω``, so
 
-            B′ = f(1−s) a′ + f(s) b′ − ∂_c f(1−s) a + ∂_c f(s) b
-                 + (∂_Ω f(1−s) a + ∂_Ω f(s) b) Ω′,
+            dB/ds = f(1−s) a′ + f(s) b′ − ∂_c f(1−s) a + ∂_c f(s) b
+                    + (∂_Ω f(1−s) a + ∂_Ω f(s) b) Ω′,
 
-        ``Ω′ = (a − b)·(a′ − b′) / (|a − b| cos(Ω/2))`` (the last term is 0 at
-        ``a = b``, where ``∂_Ω f = 0``).  ``dt = ds`` on each segment.  At a
-        knot ``t = i`` (0 < i < n−1) this is the derivative of segment i
-        (the right-hand derivative).  Where the two arcs of a segment are
-        nearly antipodal, B′ is ill-conditioned (error ≈ 1e-15/|L + R|²);
-        ``|L + R| ≤`` :data:`ANTIPODAL_TOLERANCE` raises ``ValueError``.
+        ``Ω′ = (a − b)·(a′ − b′) / (|a − b| cos(Ω/2))``
+        (:func:`quatsym.numeric.slerp_derivative`), and ``dB/dt = dB/ds /
+        (tᵢ₊₁ − tᵢ)``.  At a knot ``t = tᵢ`` (0 < i < n−1) this is the
+        derivative of segment i (the right-hand derivative).  The angular
+        velocity is :meth:`angular_velocity`.
 
         >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]))
         >>> h = 1e-6
@@ -750,34 +881,40 @@ class CircularBlend:
         >>> bool(np.allclose(B.derivative(0.7), fd, atol=1e-8))
         True
         """
-        return self._chunks(t, self._velocity)
+        return self._chunks(t, self._velocity, 1)
 
-    def _velocity(self, seg: NDArray[np.intp], s: Floats) -> Floats:
-        if self.n == 2:
-            p, q = self.keys[0], self.keys[1]
-            a = np.broadcast_to(p, (s.size, 4))
-            b = np.broadcast_to(q, (s.size, 4))
-            da = db = np.zeros((s.size, 4))
-        else:
-            a, da, b, db = self._arcs(seg, s)
-        diff, summ = a - b, a + b
-        nd = np.linalg.norm(diff, axis=1)
-        ns = np.linalg.norm(summ, axis=1)
-        _require_not_antipodal(ns)
-        om = 2 * np.arctan2(nd, ns)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            dom = np.where(
-                nd > 0, np.sum(diff * (da - db), axis=1) / (nd * ns / 2), 0.0
-            )
-        c0, c1 = 1 - s, s
-        out = (
-            _f(c0, om)[:, None] * da
-            + _f(c1, om)[:, None] * db
-            - _df_dc(c0, om)[:, None] * a
-            + _df_dc(c1, om)[:, None] * b
-            + (_df_dom(c0, om)[:, None] * a + _df_dom(c1, om)[:, None] * b) * dom[:, None]
-        )
-        return out
+    def _velocity(self, seg: NDArray[np.intp], s: Floats, inv_h: Floats) -> Floats:
+        a, da, b, db = self._arcs(seg, s)
+        value, d = numeric.slerp_derivative(a, da, b, db, s, np.ones_like(s))
+        d = d - np.sum(d * value, axis=1, keepdims=True) * value  # tangent to S³ at B
+        return d * inv_h[:, None]
+
+    def angular_velocity(self, t: ArrayLike, frame: str = "body") -> Floats:
+        """ω(t): ``"body"`` 2 Im(B̄ B′), ``"space"`` 2 Im(B′ B̄) (rad per unit t), shape (3,) or (m, 3).
+
+        scipy's conventions: the quaternion B is the rotation R (``qs.to_scipy``);
+        ``frame="space"`` is the ω with R′ = [ω]× R, the one
+        ``RotationSpline(times, rotations)(t, 1)`` returns; ``frame="body"``
+        is Rᵀω.  Analytic (from :meth:`derivative`); invariant under B → −B.
+
+        >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 0, 0, 1]]))   # a half-turn about z
+        >>> B.angular_velocity(0.5).round(12) + 0.0
+        array([0.        , 0.        , 3.14159265])
+        """
+        return angular_velocity_of(self, t, frame)
+
+    def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> Floats:
+        """dω/dt in the given frame (the same vector in both frames' sense: α_space = R α_body).
+
+        Computed from the analytic ω by a fourth-order central difference in t
+        with step 1e-3 × the segment's duration (one-sided inside the domain
+        at its ends; a knot uses segment i, like :meth:`derivative`).
+
+        >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 0, 0, 1]]))   # constant ω
+        >>> bool(np.allclose(B.angular_acceleration(0.5), 0, atol=1e-9))
+        True
+        """
+        return angular_acceleration_of(self, t, frame)
 
     # ---------------------------------------------------------------- exact
 
@@ -816,26 +953,40 @@ class CircularBlend:
             raise ValueError(f"segment index must be an integer in [0, {self.n - 2}], got {i!r}")
         if self.n == 2:
             raise ValueError("a blend of 2 keys is plain slerp: it has no circle arcs")
-        circles, k, n = self.exact_circles, self.exact_keys, self.n  # exact_circles raises for float keys
+        if self.exact_keys is None:
+            raise ValueError("exact circles need exact keys (no floats)")
+        return self._exact_arc(self._left_source[i], i, s), self._exact_arc(self._right_source[i], i, s)
+
+    def _share(self, j: int) -> Any:
+        """Circle j's share of time on its first arc, h_j/(h_j + h_{j+1}), exactly (1/2 without times)."""
+        h0, h1 = self._h[j], self._h[j + 1]
+        if h0 == h1:
+            return sympy.Rational(1, 2)
+        return sympy.nsimplify(h0 / (h0 + h1), rational=True)
+
+    def _exact_arc(self, source: tuple[str, int, str], i: int, s: Scalar) -> Quaternion:
+        """One arc of segment i exactly, from its source (see :meth:`_build`)."""
+        kind, j, side = source
+        k = self.exact_keys
         assert k is not None
-        phantom = self.end_condition != "circle"
-        left = right = None
-        if i >= 1:
-            c = circles[i - 1]
-            left = c.at(self._map(s, c.beta, c.theta, "left")[0])
-        elif phantom:
-            left = exact_slerp(k[0], k[1], s)
-        if i <= n - 3:
-            c = circles[i]
-            right = c.at(self._map(s, c.beta, c.theta, "right")[0])
-        elif phantom:
-            right = exact_slerp(k[n - 2], k[n - 1], s)
-        if self.end_condition == "slerp":
-            right = left if i == 0 else right
-            left = right if i == n - 2 else left
-        left = right if left is None else left
-        right = left if right is None else right
-        return left, right
+        if kind == "slerp":
+            return exact_slerp(k[i], k[i + 1], s)
+        extra = {"share": self._share(j)} if self.parametrization == "c1" else {}
+        if kind == "circle":
+            c = self.exact_circles[j]
+            return c.at(self._map(s, c.beta, c.theta, side, **extra)[0])
+        # the great-circle limit of circle j: pseudo angles Ω_j, Ω_j + Ω_{j+1}, speeds matched
+        from .algebra import norm
+
+        def angle(p: Quaternion, q: Quaternion) -> Any:
+            return 2 * sympy.atan2(norm(q - p), norm(q + p))
+
+        beta = angle(k[j], k[j + 1])
+        theta = beta + angle(k[j + 1], k[j + 2])
+        tau = self._map(s, beta, theta, side, **extra)[0]
+        if side == "right":
+            return exact_slerp(k[j], k[j + 1], tau / beta)
+        return exact_slerp(k[j + 1], k[j + 2], (tau - beta) / (theta - beta))
 
     def segment_expr(self, i: int, s: Scalar) -> Quaternion:
         """Bᵢ(s) = Slerp(Lᵢ(s), Rᵢ(s); s) exactly (sympy Quaternion, s may be a symbol).
@@ -869,7 +1020,7 @@ class CircularBlend:
                 raise ValueError(f"segment index must be 0 for 2 keys, got {i!r}")
             return exact_slerp(self.exact_keys[0], self.exact_keys[1], s)
         a, b = self.segment_arcs(i, s)
-        if not 1 <= i <= self.n - 3 and self.end_condition != "reflect":
+        if self._left_source[i] == self._right_source[i]:  # one arc: Slerp(X, X; s) = X
             return a
         if not sympy.sympify(s).free_symbols:
             return exact_slerp(a, b, s)

@@ -483,14 +483,26 @@ def _float_checks(
 
 
 def _float_circles(
-    q0: NDArray[np.float64], q1: NDArray[np.float64], q2: NDArray[np.float64], index_offset: int | None = None
+    q0: NDArray[np.float64],
+    q1: NDArray[np.float64],
+    q2: NDArray[np.float64],
+    index_offset: int | None = None,
+    *,
+    check: bool = True,
 ) -> dict[str, Any]:
-    """All circles through rows of (m, 4) float arrays at once (checked)."""
-    _float_checks(q0, q1, q2, index_offset)
+    """All circles through rows of (m, 4) float arrays at once.
+
+    ``check=True`` refuses coincident or too-degenerate triples; ``check=False``
+    (the circular blend, which classifies its triples first and replaces the
+    degenerate ones) computes every row, NaN for degenerate ones.
+    """
+    if check:
+        _float_checks(q0, q1, q2, index_offset)
     B = _Float
-    v1, v2, n1, n2, n12, gram = _chords(B, q0, q1, q2)
-    center = _center_from(B, q0, q1, v1, v2, n1, n2, n12, gram)
-    u, v, beta, theta, case, radius = _construct(B, q0, q1, q2, center)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v1, v2, n1, n2, n12, gram = _chords(B, q0, q1, q2)
+        center = _center_from(B, q0, q1, v1, v2, n1, n2, n12, gram)
+        u, v, beta, theta, case, radius = _construct(B, q0, q1, q2, center)
     return dict(center=center, u=u, v=v, beta=beta, theta=theta, case=case, radius=radius)
 
 

@@ -293,6 +293,99 @@ def as_parameter(t: ArrayLike, lo: float, hi: float) -> tuple[NDArray[np.float64
     return a, scalar
 
 
+#: What ``extrapolate=`` accepts: ``"raise"`` (t outside the domain is a ValueError)
+#: or ``"clamp"`` (t is clamped to the domain: the end key, derivatives 0).
+EXTRAPOLATE = ("raise", "clamp")
+
+#: t within this many ulps of the domain's scale (max |t₀|, |tₙ₋₁|, tₙ₋₁ − t₀) of an
+#: end is clamped to it: frame times from ``np.cumsum`` drift by about n·eps.
+END_ULPS = 64
+
+
+def locate_parameter(
+    t: ArrayLike, times: NDArray[np.float64], extrapolate: str = "raise"
+) -> tuple[NDArray[np.float64], bool, NDArray[np.bool_]]:
+    """t as a checked float array clamped to [t₀, tₙ₋₁]: (t, scalar, outside).
+
+    Values within :data:`END_ULPS` ulps of an end are clamped to it; values
+    farther outside raise ``ValueError`` (``extrapolate="raise"``) or are
+    clamped and flagged in ``outside`` (``extrapolate="clamp"``).
+
+    >>> locate_parameter(np.cumsum(np.full(540, 1 / 60))[-1], np.array([0.0, 9.0]))[0]
+    array([9.])
+    >>> locate_parameter([-1.0, 0.5], np.array([0.0, 1.0]), "clamp")
+    (array([0. , 0.5]), False, array([ True, False]))
+    """
+    lo, hi = float(times[0]), float(times[-1])
+    scale = max(abs(lo), abs(hi), hi - lo)
+    slack = END_ULPS * np.finfo(float).eps * scale
+    a, scalar = as_parameter(t, -np.inf, np.inf)
+    outside = (a < lo - slack) | (a > hi + slack)
+    if extrapolate != "clamp" and outside.any():
+        raise ValueError(
+            f"t must lie in [{lo:g}, {hi:g}]; got values from {float(a.min())!r} to {float(a.max())!r}"
+        )
+    return np.clip(a, lo, hi), scalar, outside
+
+
+def segment_of(
+    a: NDArray[np.float64], times: NDArray[np.float64]
+) -> tuple[NDArray[np.intp], NDArray[np.float64], NDArray[np.float64]]:
+    """Segment index i (tᵢ ≤ t ≤ tᵢ₊₁, the last segment owning tₙ₋₁), s ∈ [0, 1] and 1/(tᵢ₊₁ − tᵢ).
+
+    >>> segment_of(np.array([0.0, 1.0, 3.0]), np.array([0.0, 1.0, 3.0]))
+    (array([0, 1, 1]), array([0., 0., 1.]), array([1. , 0.5, 0.5]))
+    """
+    n = times.size
+    if times[0] == 0 and np.array_equal(times, np.arange(n, dtype=float)):
+        i = np.minimum(np.floor(a).astype(np.intp), n - 2)
+        return i, a - i, np.ones_like(a)
+    i = np.clip(np.searchsorted(times, a, side="right") - 1, 0, n - 2).astype(np.intp)
+    inv = 1.0 / (times[i + 1] - times[i])
+    return i, np.clip((a - times[i]) * inv, 0.0, 1.0), inv
+
+
+def angular_velocity_of(curve: Any, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
+    """ω of a curve with ``__call__`` and ``derivative``: body 2 Im(q̄ q′), space 2 Im(q′ q̄)."""
+    if frame not in ("body", "space"):
+        raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+    q, dq = curve(t), curve.derivative(t)
+    w = numeric.multiply(numeric.conjugate(q), dq) if frame == "body" else numeric.multiply(dq, numeric.conjugate(q))
+    return 2 * w[..., 1:]
+
+
+#: the relative step of :func:`angular_acceleration_of` (× the segment's duration).
+ACCELERATION_STEP = 1e-3
+
+
+def angular_acceleration_of(curve: Any, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
+    """dω/dt by a 4th-order difference of the analytic ω inside each segment (one-sided at its ends).
+
+    The stencil stays in the segment that owns t (as ``derivative`` does at a
+    knot): t + kδ with k ∈ {−2, −1, 1, 2} for interior points, k ∈ {0 … 4}
+    at the start of a segment, {−4 … 0} at its end; δ = 1e-3 × duration.
+    """
+    if frame not in ("body", "space"):
+        raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+    a, scalar, outside = locate_parameter(t, curve.times, curve.extrapolate)
+    seg, s, inv_h = segment_of(a, curve.times)
+    d = ACCELERATION_STEP / inv_h
+    lo, hi = curve.times[seg], curve.times[seg + 1]
+    start = a - 2 * d < lo
+    end = a + 2 * d > hi
+
+    def w(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        return np.asarray(angular_velocity_of(curve, np.clip(x, lo, hi), frame))
+
+    central = (w(a - 2 * d) - 8 * w(a - d) + 8 * w(a + d) - w(a + 2 * d)) / (12 * d)[:, None]
+    coeff = np.array([-25, 48, -36, 16, -3]) / 12.0
+    fwd = sum(c * w(a + k * d) for k, c in enumerate(coeff)) / d[:, None]
+    bwd = -sum(c * w(a - k * d) for k, c in enumerate(coeff)) / d[:, None]
+    out = np.where(start[:, None], fwd, np.where(end[:, None], bwd, central))
+    out[outside] = 0.0
+    return out[0] if scalar else out
+
+
 #: Two unit quaternions p, q count as antipodal when ``|p + q| <= ANTIPODAL_TOLERANCE``
 #: (the threshold at which :func:`quatsym.numeric.slerp` refuses: the arc is not
 #: unique and the slerp weights 1/sin Ω amplify rounding beyond any use).
@@ -342,44 +435,100 @@ def _bisect(p: NDArray[np.float64], q: NDArray[np.float64], what: str, first: in
 
 
 class _KeyCurve:
-    """Shared part of the curves through keys: validation and locating t in a segment."""
+    """Shared part of the curves through keys: parsed keys, times, locating t, ω and α."""
 
     def __init__(
-        self, keys: ArrayLike | Sequence[QuaternionLike], *, scalar_first: bool = True, shortest_path: bool = False
+        self,
+        keys: ArrayLike | Sequence[QuaternionLike] | Any,
+        *,
+        times: ArrayLike | None = None,
+        scalar_first: bool = True,
+        shortest_path: bool | None = None,
+        extrapolate: str = "raise",
     ) -> None:
+        from .keys import parse_keys
+
         function = f"quatsym.{type(self).__name__}"
-        checked = as_keys(keys, scalar_first=scalar_first, function=function)
-        if require_flag(shortest_path, "shortest_path", function):
-            checked = shortest_path_keys(checked)[0]
-        self.keys = checked
+        if not isinstance(extrapolate, str) or extrapolate not in EXTRAPOLATE:
+            raise ValueError(f"{function}: extrapolate must be one of {list(EXTRAPOLATE)}, got {extrapolate!r}")
+        parsed = parse_keys(keys, times=times, scalar_first=scalar_first, shortest_path=shortest_path,
+                            function=function, exact=False)
+        self.parsed = parsed
+        self.keys = parsed.values
         self.n = len(self.keys)
-        self.shortest_path = bool(shortest_path)
+        self.times = parsed.times
+        self.extrapolate = extrapolate
+        self.shortest_path = parsed.shortest_path
         _require_not_antipodal(self.keys[:-1], self.keys[1:], "keys")
 
     @property
     def domain(self) -> tuple[float, float]:
-        """The parameter interval ``(0, n − 1)``.
+        """The parameter interval ``(t₀, tₙ₋₁)`` (``(0, n − 1)`` without times).
 
         >>> SlerpChain([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]).domain
         (0.0, 2.0)
         """
-        return (0.0, float(self.n - 1))
+        return (float(self.times[0]), float(self.times[-1]))
 
-    def _locate(self, t: ArrayLike) -> tuple[NDArray[np.intp], NDArray[np.float64], bool]:
-        a, scalar = as_parameter(t, 0, self.n - 1)
-        i = np.minimum(np.floor(a).astype(int), self.n - 2)
-        return i, a - i, scalar
+    def _locate(
+        self, t: ArrayLike
+    ) -> tuple[NDArray[np.intp], NDArray[np.float64], bool, NDArray[np.float64], NDArray[np.bool_]]:
+        a, scalar, outside = locate_parameter(t, self.times, self.extrapolate)
+        i, s, inv_h = segment_of(a, self.times)
+        return i, s, scalar, inv_h, outside
 
     def __call__(self, t: ArrayLike) -> NDArray[np.float64]:
-        i, s, scalar = self._locate(t)
+        i, s, scalar, _, _ = self._locate(t)
         out = self._segment(i, s)
+        out = out / np.linalg.norm(out, axis=-1, keepdims=True)
         return out[0] if scalar else out
+
+    def derivative(self, t: ArrayLike) -> NDArray[np.float64]:
+        """dq/dt, the derivative of the quaternion (analytic: the chain rule through each slerp).
+
+        ω is :meth:`angular_velocity`.  At a knot this is the right-hand derivative.
+
+        >>> curve = SlerpChain([[1, 0, 0, 0], [0, 0, 0, 1]])
+        >>> curve.derivative(0.0).round(6) + 0.0
+        array([0.      , 0.      , 0.      , 1.570796])
+        """
+        i, s, scalar, inv_h, outside = self._locate(t)
+        value, d = self._segment_derivative(i, s)
+        d = d - np.sum(d * value, axis=-1, keepdims=True) * value
+        d = d * inv_h[:, None]
+        d[outside] = 0.0
+        return d[0] if scalar else d
+
+    def angular_velocity(self, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
+        """ω(t), ``"body"`` 2 Im(q̄ q′) or ``"space"`` 2 Im(q′ q̄) (scipy's ``RotationSpline(t, 1)``).
+
+        >>> SlerpChain([[1, 0, 0, 0], [0, 0, 0, 1]]).angular_velocity(0.5, frame="space").round(8) + 0.0
+        array([0.        , 0.        , 3.14159265])
+        """
+        return angular_velocity_of(self, t, frame)
+
+    def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
+        """dω/dt (:func:`angular_acceleration_of`: a 4th-order difference of the analytic ω).
+
+        >>> bool(np.allclose(SlerpChain([[1, 0, 0, 0], [0, 0, 0, 1]]).angular_acceleration(0.5), 0))
+        True
+        """
+        return angular_acceleration_of(self, t, frame)
 
     def _segment(self, i: NDArray[np.intp], s: NDArray[np.float64]) -> NDArray[np.float64]:  # pragma: no cover
         raise NotImplementedError
 
+    def _segment_derivative(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:  # pragma: no cover
+        raise NotImplementedError
+
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.n} keys)"
+
+
+def _zeros(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    return np.zeros_like(x)
 
 
 class SlerpChain(_KeyCurve):
@@ -428,6 +577,12 @@ class SlerpChain(_KeyCurve):
 
     def _segment(self, i: NDArray[np.intp], s: NDArray[np.float64]) -> NDArray[np.float64]:
         return numeric.slerp(self.keys[i], self.keys[i + 1], s)
+
+    def _segment_derivative(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        p, q = self.keys[i], self.keys[i + 1]
+        return numeric.slerp_derivative(p, _zeros(p), q, _zeros(q), s, np.ones_like(s))
 
 
 class Squad(_KeyCurve):
@@ -478,9 +633,16 @@ class Squad(_KeyCurve):
     """
 
     def __init__(
-        self, keys: ArrayLike | Sequence[QuaternionLike], *, scalar_first: bool = True, shortest_path: bool = False
+        self,
+        keys: ArrayLike | Sequence[QuaternionLike] | Any,
+        *,
+        times: ArrayLike | None = None,
+        scalar_first: bool = True,
+        shortest_path: bool | None = None,
+        extrapolate: str = "raise",
     ) -> None:
-        super().__init__(keys, scalar_first=scalar_first, shortest_path=shortest_path)
+        super().__init__(keys, times=times, scalar_first=scalar_first, shortest_path=shortest_path,
+                         extrapolate=extrapolate)
         q = self.keys
         inner = q.copy()
         if self.n > 2:
@@ -497,6 +659,16 @@ class Squad(_KeyCurve):
         outer = numeric.slerp(q[i], q[i + 1], s)
         middle = numeric.slerp(c[i], c[i + 1], s)
         return numeric.slerp(outer, middle, 2 * s * (1 - s))
+
+    def _segment_derivative(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        q, c = self.keys, self.inner
+        one = np.ones_like(s)
+        z = _zeros(q[i])
+        outer, d_outer = numeric.slerp_derivative(q[i], z, q[i + 1], z, s, one)
+        middle, d_middle = numeric.slerp_derivative(c[i], z, c[i + 1], z, s, one)
+        return numeric.slerp_derivative(outer, d_outer, middle, d_middle, 2 * s * (1 - s), 2 - 4 * s)
 
 
 class BezierS3(_KeyCurve):
@@ -558,9 +730,16 @@ class BezierS3(_KeyCurve):
     """
 
     def __init__(
-        self, keys: ArrayLike | Sequence[QuaternionLike], *, scalar_first: bool = True, shortest_path: bool = False
+        self,
+        keys: ArrayLike | Sequence[QuaternionLike] | Any,
+        *,
+        times: ArrayLike | None = None,
+        scalar_first: bool = True,
+        shortest_path: bool | None = None,
+        extrapolate: str = "raise",
     ) -> None:
-        super().__init__(keys, scalar_first=scalar_first, shortest_path=shortest_path)
+        super().__init__(keys, times=times, scalar_first=scalar_first, shortest_path=shortest_path,
+                         extrapolate=extrapolate)
         q = self.keys
         a = q.copy()
         b = q.copy()
@@ -605,6 +784,17 @@ class BezierS3(_KeyCurve):
         while len(points) > 1:
             points = [numeric.slerp(p, r, s) for p, r in zip(points[:-1], points[1:], strict=True)]
         return points[0]
+
+    def _segment_derivative(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        points = [self.keys[i], self.a[i], self.b[i + 1], self.keys[i + 1]]
+        jets = [(p, _zeros(p)) for p in points]
+        one = np.ones_like(s)
+        while len(jets) > 1:
+            jets = [numeric.slerp_derivative(p, dp, r, dr, s, one)
+                    for (p, dp), (r, dr) in zip(jets[:-1], jets[1:], strict=True)]
+        return jets[0]
 
 
 # --------------------------------------------------------------------------

@@ -47,6 +47,7 @@ __all__ = [
     "slerp_shortest",
     "slerp_weight",
     "slerp_weights",
+    "slerp_derivative",
     "require_unit",
     "random_unit_quaternions",
 ]
@@ -470,3 +471,59 @@ def random_unit_quaternions(n: int, seed: int = 0) -> Floats:
     """
     x = np.random.default_rng(seed).standard_normal((n, 4))
     return x / np.linalg.norm(x, axis=1, keepdims=True)
+
+
+def _df_dc(c: Floats, om: Floats) -> Floats:
+    """∂/∂c [sin(cΩ)/sin Ω] = cos(cΩ) Ω / sin Ω."""
+    return np.cos(c * om) / np.sinc(om / np.pi)
+
+
+def _df_dom(c: Floats, om: Floats) -> Floats:
+    """∂/∂Ω [sin(cΩ)/sin Ω]; a two-term series below Ω = 1e-2 (no cancellation)."""
+    small = om < 1e-2
+    o = np.where(small, 1.0, om)
+    direct = (c * np.cos(c * o) * np.sin(o) - np.sin(c * o) * np.cos(o)) / np.sin(o) ** 2
+    series = c * ((1 - c**2) * om / 3 + 4 * (7 / 360 - c**2 / 36 + c**4 / 120) * om**3)
+    return np.where(small, series, direct)
+
+
+def slerp_derivative(
+    p: Floats, dp: Floats, q: Floats, dq: Floats, c: ArrayLike, dc: ArrayLike
+) -> tuple[Floats, Floats]:
+    """(Slerp(p, q; c), d/dx Slerp(p, q; c)) for p(x), q(x) on S³ and c(x), by the chain rule.
+
+    With Ω = ∠(p, q) and f(c, Ω) = sin(cΩ)/sin Ω, Slerp = f(1−c) p + f(c) q and
+
+        d Slerp = f(1−c) p′ + f(c) q′ + c′ (∂_c f(c) q − ∂_c f(1−c) p)
+                  + Ω′ (∂_Ω f(1−c) p + ∂_Ω f(c) q),
+
+    Ω′ = (p − q)·(p′ − q′) / (|p − q| cos(Ω/2)) (0 where p = q, where
+    ∂_Ω f = 0).  Arrays (m, 4) and (m,); p, q unit, not antipodal (the caller
+    guarantees it).  The value is normalized; the derivative is the one of the
+    exact formula.
+
+    >>> p, q, z = np.array([[1., 0, 0, 0]]), np.array([[0., 1, 0, 0]]), np.zeros((1, 4))
+    >>> value, d = slerp_derivative(p, z, q, z, np.array([0.5]), np.array([1.0]))
+    >>> bool(np.allclose(d, [[-np.pi / 4 * 2 ** 0.5, np.pi / 4 * 2 ** 0.5, 0, 0]]))
+    True
+    """
+    c = np.asarray(c, dtype=float)
+    dc = np.asarray(dc, dtype=float)
+    diff, summ = p - q, p + q
+    nd = np.linalg.norm(diff, axis=-1)
+    ns = np.linalg.norm(summ, axis=-1)
+    om = 2 * np.arctan2(nd, ns)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        dom = np.where(nd > 0, np.sum(diff * (dp - dq), axis=-1) / (nd * ns / 2), 0.0)
+    c0 = 1 - c
+    f0, f1 = slerp_weight(c0, om), slerp_weight(c, om)
+    value = f0[..., None] * p + f1[..., None] * q
+    value = value / np.linalg.norm(value, axis=-1, keepdims=True)
+    d = (
+        f0[..., None] * dp
+        + f1[..., None] * dq
+        + (dc * _df_dc(c, om))[..., None] * q
+        - (dc * _df_dc(c0, om))[..., None] * p
+        + (_df_dom(c0, om)[..., None] * p + _df_dom(c, om)[..., None] * q) * dom[..., None]
+    )
+    return value, d

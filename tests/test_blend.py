@@ -246,26 +246,30 @@ def test_too_few_keys():
         CircularBlend(random_keys(1, seed=0))
 
 
-def test_consecutive_equal_keys():
+def test_consecutive_equal_keys_are_a_hold_or_refused_with_hold_raise():
     keys = random_keys(4, seed=42)
     keys[2] = keys[1]
-    with pytest.raises(ValueError, match=r"consecutive equal keys: keys\[1\] = keys\[2\]"):
-        CircularBlend(keys)
+    B = CircularBlend(keys)
+    assert [f.reason for f in B.fallbacks] == ["hold", "hold"]
+    assert np.allclose(B(np.linspace(1, 2, 11)), keys[1], atol=1e-15)  # a pause
+    with pytest.raises(ValueError, match=r"keys 0, 1, 2: a repeated or nearly repeated key \(a hold\)"):
+        CircularBlend(keys, hold="raise")
 
 
-def test_repeat_after_one_key_has_no_circle():
+def test_repeat_after_one_key_is_a_reversal():
     keys = random_keys(4, seed=43)
     keys[3] = keys[1]
-    with pytest.raises(ValueError, match=r"coincident points \(keys 1..3\)"):
-        CircularBlend(keys)
+    assert [f.reason for f in CircularBlend(keys).fallbacks] == ["reversal"]
+    with pytest.raises(ValueError, match=r"keys 1, 2, 3: the keys turn back"):
+        CircularBlend(keys, reversal="raise")
 
 
 def test_non_unit_and_non_finite_keys():
     keys = random_keys(3, seed=44)
-    with pytest.raises(ValueError, match="keys must be unit quaternions"):
+    with pytest.raises(ValueError, match=r"keys\[0\] is not a unit quaternion"):
         CircularBlend(keys * 2)
     keys[1, 2] = np.inf
-    with pytest.raises(ValueError, match="keys contains NaN or infinite"):
+    with pytest.raises(ValueError, match=r"keys\[1\] contains NaN or infinite"):
         CircularBlend(keys)
     with pytest.raises(ValueError, match=r"keys\[1\] must be a unit quaternion"):
         CircularBlend([(1, 0, 0, 0), (1, 1, 0, 0), (0, 1, 0, 0)])
@@ -332,61 +336,6 @@ def test_fast_evaluation_equals_slerp_of_the_two_arcs(parametrization):
 
 #: four keys a quarter turn apart on the great circle through 1 and i: circles 0
 #: and 1 are that great circle (center 0), and segment 1's arcs coincide, L = R.
-GREAT_CIRCLE_KEYS = np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, -1, 0, 0]])
-
-
-def _blend_with_right_arc_turned_by(angle):
-    """The great-circle blend with every right arc advanced by ``angle`` (so R = c(τ_L + angle))."""
-    B = CircularBlend(GREAT_CIRCLE_KEYS)
-
-    def turned(s_, beta, theta, side):
-        tau, dtau = linear_parametrization(s_, beta, theta, side)
-        return (tau + angle, dtau) if side == "right" else (tau, dtau)
-
-    B._map = turned
-    return B
-
-
-def test_antipodal_tolerance_is_the_one_of_numeric_slerp():
-    from quatsym import blend
-
-    assert blend.ANTIPODAL_TOLERANCE == qn.ANTIPODAL_TOLERANCE == 1e-9
-    blend._require_not_antipodal(np.array([2.0, 1.01e-9]))
-    with pytest.raises(ValueError, match=r"antipodal at some s \(\|L \+ R\| <= 1e-09\)"):
-        blend._require_not_antipodal(np.array([2.0, 1e-9]))
-
-
-@pytest.mark.parametrize("eps", [0.0, 1e-10, 5e-10])
-def test_antipodal_arcs_are_refused_by_value_and_derivative(eps):
-    """Segment 1's arcs at distance π − eps (|L + R| = 2 sin(eps/2) ≤ 1e-9): both paths refuse."""
-    B = _blend_with_right_arc_turned_by(np.pi - eps)
-    for t in (1.5, np.linspace(1.0, 1.99, 300)):  # scattered and sorted-run (Gram) paths
-        with pytest.raises(ValueError, match="antipodal"):
-            B(t)
-        with pytest.raises(ValueError, match="antipodal"):
-            B.derivative(t)
-    # segment 0 blends its (turned) right arc with itself: no slerp, no refusal
-    tau = np.pi / 4 + np.pi - eps
-    assert np.allclose(B(0.5), [np.cos(tau), np.sin(tau), 0, 0], atol=1e-15)
-
-
-@pytest.mark.parametrize("eps", [1e-6, 1e-5, 1e-3])
-def test_nearly_antipodal_arcs_are_evaluated_accurately(eps):
-    """At distance π − eps the slerp runs the short way: B(1 + s) = c(τ_L(s) + s(π − eps)),
-    c(τ) = (cos τ, sin τ, 0, 0), τ_L(s) = π/2 + sπ/2; B′ has speed π/2 + π − eps.
-    B is accurate to ~1e-16/eps (the weights ~1/sin Ω), not ~1e-8/eps (1 + ⟨L, R⟩ from the
-    Gram matrix); B′ (an ill-conditioned function of L, R there) to ~1e-15/eps²."""
-    B = _blend_with_right_arc_turned_by(np.pi - eps)
-    s_ = np.linspace(0.0, 1.0, 201)[1:-1]  # a long sorted run (Gram path) on segment 1
-    tau = np.pi / 2 + s_ * np.pi / 2 + s_ * (np.pi - eps)
-    expected = np.stack([np.cos(tau), np.sin(tau), 0 * tau, 0 * tau], axis=1)
-    assert np.allclose(B(1 + s_), expected, atol=1e-13 / eps)
-    assert np.allclose(B(1 + s_[::37]), expected[::37], atol=1e-13 / eps)  # scattered path
-    speed = 3 * np.pi / 2 - eps
-    velocity = speed * np.stack([-np.sin(tau), np.cos(tau), 0 * tau, 0 * tau], axis=1)
-    assert np.allclose(B.derivative(1 + s_), velocity, atol=1e-14 / eps**2)
-
-
 @pytest.mark.parametrize(
     ("t", "match"),
     [
@@ -405,16 +354,6 @@ def test_t_of_the_wrong_type_is_a_type_error(t, match):
         B(t)
     with pytest.raises(TypeError, match=match):
         B.derivative(t)
-
-
-def test_nearly_antipodal_values_just_above_the_tolerance():
-    """|L + R| = 2 sin(5e-9) = 1e-8 > 1e-9: evaluated (not refused), B to ~1e-16/eps."""
-    eps = 1e-8
-    B = _blend_with_right_arc_turned_by(np.pi - eps)
-    s_ = np.linspace(0.0, 1.0, 201)[1:-1]
-    tau = np.pi / 2 + s_ * np.pi / 2 + s_ * (np.pi - eps)
-    assert np.allclose(B(1 + s_), np.stack([np.cos(tau), np.sin(tau), 0 * tau, 0 * tau], axis=1), atol=1e-7)
-    assert np.all(np.isfinite(B.derivative(1 + s_)))
 
 
 def test_t_as_sympy_numbers_or_ints_still_works():

@@ -102,8 +102,9 @@ def test_phantom_circles_pass_through_the_reflected_keys():
 @pytest.mark.parametrize("end_condition", ["circle", "reflect"])
 @pytest.mark.parametrize("parametrization", ["linear", "c1"])
 def test_circle_and_reflect_are_g1_and_c1_with_the_c1_parametrization(end_condition, parametrization):
-    keys = walk(6, seed=6)
+    keys = walk(6, seed=0)
     B = CircularBlend(keys, parametrization=parametrization, end_condition=end_condition)
+    assert not B.fallbacks  # generic keys: the circles of the method everywhere
     for i in range(1, 5):
         left, right = one_sided(B, float(i), -1), B.derivative(float(i))
         cos = np.dot(left, right) / np.linalg.norm(left) / np.linalg.norm(right)
@@ -184,8 +185,11 @@ def test_consecutive_keys_that_are_the_same_rotation_are_refused_naming_them(i):
     match = rf"keys\[{i}\] and keys\[{i + 1}\] are antipodal \(keys\[{i + 1}\] = -keys\[{i}\].*the same rotation"
     with pytest.raises(ValueError, match=match):
         CircularBlend(keys)
-    with pytest.raises(ValueError, match=rf"consecutive equal keys: keys\[{i}\] = keys\[{i + 1}\] after the sign flip"):
-        CircularBlend(keys, shortest_path=True)
+    # with shortest_path=True they become a repeated key: a hold (a pause), or refused on request
+    held = CircularBlend(keys, shortest_path=True)
+    assert "hold" in {f.reason for f in held.fallbacks}
+    with pytest.raises(ValueError, match="a hold"):
+        CircularBlend(keys, shortest_path=True, hold="raise")
 
 
 def test_exact_antipodal_neighbours_are_refused():
@@ -251,7 +255,7 @@ def test_scalar_last_shape_error_says_scalar_last():
     [
         ([1, 0, 0, 0], ValueError, r"keys\[0\] has shape \(\)"),
         (np.array([[[1, 0, 0, 0]], [[0, 1, 0, 0]]]), ValueError, r"keys\[0\] has shape \(1, 4\)"),
-        (1, TypeError, "keys must be a sequence of quaternions"),
+        (1, TypeError, "keys must be an \\(n, 4\\) array of unit quaternions"),
         ([(sympy.I, 0, 0, 0), (0, 1, 0, 0)], TypeError, "non-real component"),
     ],
 )

@@ -317,7 +317,7 @@ def test_non_numeric_t_raises_type_error(Curve):
         ([[1, 0, 0, 0]], "at least 2 keys"),
         ([1, 0, 0, 0], r"shape \(n, 4\)"),
         ([[1, 0, 0], [0, 1, 0]], r"shape \(n, 4\)"),
-        ([[1, 0, 0, 0], [1, 1, 0, 0]], "unit quaternions"),
+        ([[1, 0, 0, 0], [1, 1, 0, 0]], "not a unit quaternion"),
         ([[1, 0, 0, 0], [np.nan, 0, 0, 0]], "NaN or infinite"),
         ([[1, 0, 0, 0], [-1, 0, 0, 0]], "keys 0 and 1 are antipodal"),
         ([[1, 0, 0, 0], [0, 1, 0, 0], [0, -1, 0, 0]], "keys 1 and 2 are antipodal"),

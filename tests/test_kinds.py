@@ -292,5 +292,6 @@ def test_keyword_flags_must_be_bools(flag):
     for make in (qs.CircularBlend, qs.SlerpChain, qs.Squad, qs.BezierS3):
         with pytest.raises(TypeError, match="scalar_first must be True or False"):
             make(keys, scalar_first=flag)
-        with pytest.raises(TypeError, match="shortest_path must be True or False"):
-            make(keys, shortest_path=flag)
+        if flag is not None:  # None is shortest_path's default (True for a scipy Rotation, else False)
+            with pytest.raises(TypeError, match="shortest_path must be True or False"):
+                make(keys, shortest_path=flag)
