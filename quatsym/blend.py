@@ -340,7 +340,7 @@ def _great_circle(p: Floats, e: Floats, start: Floats) -> Floats:
 FALLBACKS = ("slerp", "raise")
 
 #: A side kᵢ → kᵢ₊₁ is a **hold** when its chord is at most this times the longer
-#: neighbouring chord, or at most 1000 × the keys' rounding level (:attr:`quatsym.keys.Keys.noise`).
+#: neighbouring chord, or at most 16 eps of the keys' dtype (:attr:`quatsym.keys.Keys.noise`).
 HOLD_RATIO = 1e-3
 
 #: An arc whose circle parameter spans more than this (rad) goes the long way
@@ -391,8 +391,8 @@ class Fallback:
 _REMEDY = {
     "hold": "a repeated or nearly repeated key (a hold); pass hold='slerp' (the default) to blend it "
     "as a pause, or remove the repeat",
-    "flat": "three keys on (or within rounding of) one great circle; pass flat='slerp' (the default) "
-    "for the great-circle limit",
+    "flat": "three keys nearly collinear in R⁴ (dense keys: sin φ below ∛(eps/chord)), where the float "
+    "circle would be inaccurate; pass flat='slerp' (the default) for its great-circle limit",
     "reversal": "the keys turn back (a nod or an A-B-A swing): the circle through them goes the long way "
     "round; pass reversal='slerp' (the default) for great-circle arcs there, or add a key at the turn",
     "antipodal": "the two arcs of the segment come close to antipodal; pass antipodal='slerp' (the "
@@ -415,8 +415,8 @@ class CircularBlend:
                               ``shortest_path=True``
     hold / near-duplicate     the two circles through the short side are replaced   ValueError
     (chord ≤ HOLD_RATIO ×     by great-circle arcs: a pause, C⁰ at its keys
-    a neighbour, or ≤ 1000 ×  (``hold="slerp"``); an exact repeat is constant
-    the dtype's rounding)
+    a neighbour, or ≤ 16 eps  (``hold="slerp"``); an exact repeat is constant
+    of the dtype)
     near-collinear / dense    the great-circle limit of the circle: the two arcs    ValueError
     (sin φ ≤ ∛(noise/chord))  become slerp arcs, speeds matched; the tangent turns
                               by φ (``flat="slerp"``)
@@ -593,7 +593,7 @@ class CircularBlend:
         if n > 2:
             neighbour[1:] = chord[:-1]
             neighbour[:-1] = np.maximum(neighbour[:-1], chord[1:])
-        hold = (chord <= 1000 * noise) | ((neighbour > 0) & (chord <= HOLD_RATIO * neighbour))
+        hold = (chord <= 16 * noise) | ((neighbour > 0) & (chord <= HOLD_RATIO * neighbour))
         fallbacks: list[Fallback] = []
         # per segment i: left and right arc tables (3, 4), τ range [τ0, τ1] and slopes (a, b)
         m = n - 1
@@ -648,11 +648,11 @@ class CircularBlend:
             with np.errstate(invalid="ignore", divide="ignore"):
                 RB[:-1] = np.where(smooth, st * w / sb, 1.0)
                 LA[1:] = np.where(smooth, st * (1 - w) / (st - sb), 1.0)
-            for j in range(n - 2):
-                if ok[j] or smooth[j]:
-                    kind = "circle" if ok[j] else "great"
-                    self._right_source[j] = (kind, j, "right")
-                    self._left_source[j + 1] = (kind, j, "left")
+            for c in range(n - 2):
+                if ok[c] or smooth[c]:
+                    kind = "circle" if ok[c] else "great"
+                    self._right_source[c] = (kind, c, "right")
+                    self._left_source[c + 1] = (kind, c, "left")
         # end segments
         ends = [0, m - 1] if self.end_condition == "slerp" or n == 2 else []
         tables = [XL, XR, L0, L1, R0, R1, LA, LB, RA, RB]
@@ -893,9 +893,10 @@ class CircularBlend:
         """ω(t): ``"body"`` 2 Im(B̄ B′), ``"space"`` 2 Im(B′ B̄) (rad per unit t), shape (3,) or (m, 3).
 
         scipy's conventions: the quaternion B is the rotation R (``qs.to_scipy``);
-        ``frame="space"`` is the ω with R′ = [ω]× R, the one
-        ``RotationSpline(times, rotations)(t, 1)`` returns; ``frame="body"``
-        is Rᵀω.  Analytic (from :meth:`derivative`); invariant under B → −B.
+        ``frame="body"`` is the ω with R′ = R [ω]×, the one
+        ``RotationSpline(times, rotations)(t, 1)`` returns (tested);
+        ``frame="space"`` is R ω, with R′ = [ω]× R.  Analytic (from
+        :meth:`derivative`); invariant under B → −B.
 
         >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 0, 0, 1]]))   # a half-turn about z
         >>> B.angular_velocity(0.5).round(12) + 0.0
@@ -904,7 +905,7 @@ class CircularBlend:
         return angular_velocity_of(self, t, frame)
 
     def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> Floats:
-        """dω/dt in the given frame (the same vector in both frames' sense: α_space = R α_body).
+        """dω/dt in the given frame (α_space = R α_body; ``"body"`` is RotationSpline's ``(t, 2)``).
 
         Computed from the analytic ω by a fourth-order central difference in t
         with step 1e-3 × the segment's duration (one-sided inside the domain

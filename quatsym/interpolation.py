@@ -500,7 +500,7 @@ class _KeyCurve:
         return d[0] if scalar else d
 
     def angular_velocity(self, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
-        """ω(t), ``"body"`` 2 Im(q̄ q′) or ``"space"`` 2 Im(q′ q̄) (scipy's ``RotationSpline(t, 1)``).
+        """ω(t), ``"body"`` 2 Im(q̄ q′) (scipy's ``RotationSpline(t, 1)``) or ``"space"`` 2 Im(q′ q̄).
 
         >>> SlerpChain([[1, 0, 0, 0], [0, 0, 0, 1]]).angular_velocity(0.5, frame="space").round(8) + 0.0
         array([0.        , 0.        , 3.14159265])

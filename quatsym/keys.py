@@ -123,8 +123,8 @@ class Keys:
 
     @property
     def noise(self) -> float:
-        """The rounding level of the keys: 4·eps of their dtype (chords below ~1000× this are holds)."""
-        return 4 * float(np.finfo(self.dtype).eps)
+        """The rounding level of the keys: eps of their dtype (a chord below 16× this is a repeat)."""
+        return float(np.finfo(self.dtype).eps)
 
 
 def _flag(value: object, name: str, function: str) -> bool:
