@@ -400,6 +400,14 @@ _REMEDY = {
 }
 
 
+def _omega(q: Floats, dq: Floats, body: bool) -> Floats:
+    """Im(q̄ dq) (body) or Im(dq q̄) (space), rows (m, 4) → (m, 3); the real part is dropped."""
+    w, v = q[:, :1], q[:, 1:]
+    dw, dv = dq[:, :1], dq[:, 1:]
+    cross = np.cross(v, dv) if body else np.cross(dv, v)
+    return w * dv - dw * v - cross
+
+
 class CircularBlend:
     """B(t) on [t₀, tₙ₋₁]: Bᵢ(s) = Slerp(Lᵢ(s), Rᵢ(s); s) on segment i, s = (t − tᵢ)/(tᵢ₊₁ − tᵢ).
 
@@ -778,13 +786,31 @@ class CircularBlend:
     def _arcs(self, seg: NDArray[np.intp], s: Floats) -> tuple[Floats, Floats, Floats, Floats]:
         """(L, dL/ds, R, dR/ds) of segments ``seg`` at ``s`` (arrays (m, 4))."""
         tl, tr, dtl, dtr = self._taus(seg, s)
-        x6 = self._x6[seg]
-        cl, sl, cr, sr = np.cos(tl)[:, None], np.sin(tl)[:, None], np.cos(tr)[:, None], np.sin(tr)[:, None]
-        a = x6[:, 0] + cl * x6[:, 1] + sl * x6[:, 2]
-        da = np.asarray(dtl)[:, None] * (-sl * x6[:, 1] + cl * x6[:, 2])
-        b = x6[:, 3] + cr * x6[:, 4] + sr * x6[:, 5]
-        db = np.asarray(dtr)[:, None] * (-sr * x6[:, 4] + cr * x6[:, 5])
-        return a, da, b, db
+        m = s.size
+        coef = np.empty((m, 12))  # (1, cos τ_L, sin τ_L, 1, cos τ_R, sin τ_R) and their s-derivatives
+        coef[:, 0] = coef[:, 3] = 1.0
+        coef[:, 6] = coef[:, 9] = 0.0
+        np.cos(tl, out=coef[:, 1])
+        np.sin(tl, out=coef[:, 2])
+        np.cos(tr, out=coef[:, 4])
+        np.sin(tr, out=coef[:, 5])
+        coef[:, 7] = -coef[:, 2] * dtl
+        coef[:, 8] = coef[:, 1] * dtl
+        coef[:, 10] = -coef[:, 5] * dtr
+        coef[:, 11] = coef[:, 4] * dtr
+        out = np.empty((4, m, 4))
+        groups = self._groups(seg)
+        spans = ((0, 3, 0), (6, 9, 0), (3, 6, 3), (9, 12, 3))  # (coef columns, table rows from)
+        if groups is None:
+            x6 = self._x6[seg]
+            for k, (lo, hi, r) in enumerate(spans):
+                out[k] = np.einsum("mk,mkc->mc", coef[:, lo:hi], x6[:, r : r + 3])
+        else:
+            for i, a0, a1 in groups:
+                x = self._x6[i]
+                for k, (lo, hi, r) in enumerate(spans):
+                    out[k, a0:a1] = coef[a0:a1, lo:hi] @ x[r : r + 3]
+        return out[0], out[1], out[2], out[3]
 
     def _chunks(self, t: ArrayLike, evaluate: Callable[[NDArray[np.intp], Floats, Floats], Floats],
                 order: int) -> Floats:
@@ -902,7 +928,18 @@ class CircularBlend:
         >>> B.angular_velocity(0.5).round(12) + 0.0
         array([0.        , 0.        , 3.14159265])
         """
-        return angular_velocity_of(self, t, frame)
+        if frame not in ("body", "space"):
+            raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+        scalar, seg, s, inv_h, outside = self._locate(t)
+        out = np.empty((s.size, 3))
+        for k in range(0, s.size, self.CHUNK):  # one pass: value and derivative together
+            sl = slice(k, k + self.CHUNK)
+            a, da, b, db = self._arcs(seg[sl], s[sl])
+            value, d = numeric.slerp_derivative(a, da, b, db, s[sl], np.ones(a.shape[0]))
+            w = _omega(value, d, frame == "body")
+            out[sl] = w * (2 * inv_h[sl])[:, None]
+        out[outside] = 0.0
+        return out[0] if scalar else out
 
     def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> Floats:
         """dω/dt in the given frame (α_space = R α_body; ``"body"`` is RotationSpline's ``(t, 2)``).

@@ -482,9 +482,12 @@ def _df_dom(c: Floats, om: Floats) -> Floats:
     """∂/∂Ω [sin(cΩ)/sin Ω]; a two-term series below Ω = 1e-2 (no cancellation)."""
     small = om < 1e-2
     o = np.where(small, 1.0, om)
-    direct = (c * np.cos(c * o) * np.sin(o) - np.sin(c * o) * np.cos(o)) / np.sin(o) ** 2
-    series = c * ((1 - c**2) * om / 3 + 4 * (7 / 360 - c**2 / 36 + c**4 / 120) * om**3)
-    return np.where(small, series, direct)
+    so = np.sin(o)
+    out = (c * np.cos(c * o) * so - np.sin(c * o) * np.cos(o)) / (so * so)
+    if small.any():
+        cs, oms = (c[small] if np.ndim(c) else c), om[small]
+        out[small] = cs * ((1 - cs**2) * oms / 3 + 4 * (7 / 360 - cs**2 / 36 + cs**4 / 120) * oms**3)
+    return out
 
 
 def slerp_derivative(
@@ -510,15 +513,15 @@ def slerp_derivative(
     c = np.asarray(c, dtype=float)
     dc = np.asarray(dc, dtype=float)
     diff, summ = p - q, p + q
-    nd = np.linalg.norm(diff, axis=-1)
-    ns = np.linalg.norm(summ, axis=-1)
+    nd = np.sqrt(np.einsum("...c,...c->...", diff, diff))
+    ns = np.sqrt(np.einsum("...c,...c->...", summ, summ))
     om = 2 * np.arctan2(nd, ns)
     with np.errstate(invalid="ignore", divide="ignore"):
-        dom = np.where(nd > 0, np.sum(diff * (dp - dq), axis=-1) / (nd * ns / 2), 0.0)
+        dom = np.where(nd > 0, np.einsum("...c,...c->...", diff, dp - dq) / (nd * ns / 2), 0.0)
     c0 = 1 - c
     f0, f1 = slerp_weight(c0, om), slerp_weight(c, om)
     value = f0[..., None] * p + f1[..., None] * q
-    value = value / np.linalg.norm(value, axis=-1, keepdims=True)
+    value = value / np.sqrt(np.einsum("...c,...c->...", value, value))[..., None]
     d = (
         f0[..., None] * dp
         + f1[..., None] * dq

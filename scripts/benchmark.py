@@ -10,6 +10,12 @@ against the targets
   faster than scipy ``Slerp`` (and than ``RotationSpline``) at 10⁶ samples;
 * construction plus one sample per segment (10⁵ keys): ``CircularBlend`` at
   most 2× scipy ``Slerp``;
+* angular velocity on 10⁵ sorted samples (100 keys, key times non-uniform):
+  ``CircularBlend.angular_velocity`` at most 1.0× the time of scipy's
+  ``RotationSpline(times, rotations)(t, 1)``;
+* ``import quatsym`` (a fresh interpreter, ``python -X importtime``-free wall
+  time of ``python -c "import quatsym"`` minus ``python -c "pass"``) at most
+  0.4 s, and whether sympy was imported by numeric use;
 * the whole notebook suite (``notebooks/*.ipynb`` executed and checked by
   ``quatsym.tools.runner.check_notebooks``, ``--jobs`` at a time, exactly as
   ``quatsym verify`` runs it) at most 2.0× a floor: the same number of trivial
@@ -59,6 +65,9 @@ EVAL_SAMPLES = (10_000, 100_000, 1_000_000)
 TARGET_EVAL_SPEEDUP = 5.0
 TARGET_CONSTRUCTION_RATIO = 2.0
 TARGET_SUITE_RATIO = 2.0
+TARGET_OMEGA_RATIO = 1.0
+OMEGA_SAMPLES = 100_000
+TARGET_IMPORT_SECONDS = 0.4
 REPEATS = 5
 SUITE_ROUNDS = 2
 
@@ -204,6 +213,61 @@ def bench_construction(extra: bool) -> dict:
     return row
 
 
+def bench_angular_velocity() -> dict:
+    """ω on 10⁵ sorted samples: CircularBlend (both frames) against RotationSpline(t, 1), same run."""
+    from scipy.spatial.transform import Rotation, RotationSpline
+
+    keys = qs.sign_consistent(random_walk_keys(EVAL_KEYS, seed=3))
+    rng = np.random.default_rng(4)
+    times = np.cumsum(rng.uniform(0.5, 1.5, EVAL_KEYS))
+    times -= times[0]
+    rot = Rotation.from_quat(qs.to_scalar_last(keys))
+    spline = RotationSpline(times, rot)
+    blend = qs.CircularBlend(keys, times=times, parametrization="c1")
+    t = np.linspace(times[0], times[-1], OMEGA_SAMPLES)
+    contestants = {
+        "CircularBlend body": lambda: blend.angular_velocity(t),
+        "CircularBlend space": lambda: blend.angular_velocity(t, frame="space"),
+        "RotationSpline(t, 1)": lambda: spline(t, 1),
+    }
+    print(f"\n== angular velocity, {OMEGA_SAMPLES} sorted samples, {EVAL_KEYS} keys, non-uniform times ==")
+    print(f"(seconds, min / median of {REPEATS} interleaved rounds)")
+    row = interleaved_times(contestants)
+    for name, stat in row.items():
+        print(f"{name:>22}: {fmt(stat)} s")
+    ratio = row["CircularBlend body"]["min"] / row["RotationSpline(t, 1)"]["min"]
+    print(f"ratio of minima CircularBlend body / RotationSpline(t, 1): {ratio:.2f}x")
+    return row
+
+
+def bench_import() -> tuple[float, bool]:
+    """Wall time of a fresh ``import quatsym`` (minus an empty interpreter), and whether numeric use loads sympy."""
+    import subprocess
+
+    def wall(code: str) -> float:
+        best = float("inf")
+        for _ in range(5):
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+            best = min(best, time.perf_counter() - start)
+        return best
+
+    base = wall("pass")
+    imp = wall("import quatsym") - base
+    numeric_use = (
+        "import sys, numpy as np, quatsym as qs; "
+        "B = qs.CircularBlend(qs.numeric.random_unit_quaternions(6, seed=1)); "
+        "B(np.linspace(0, 5, 11)); B.angular_velocity(0.5); "
+        "print('sympy' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", numeric_use], check=True, cwd=ROOT, capture_output=True, text=True)
+    loads_sympy = out.stdout.strip() == "True"
+    print("\n== import ==")
+    print(f"import quatsym: {imp:.3f} s (min of 5, minus an empty interpreter {base:.3f} s)")
+    print(f"numeric use (CircularBlend from float keys, evaluate, ω) imports sympy: {loads_sympy}")
+    return imp, loads_sympy
+
+
 def _run_suite(paths, jobs: int) -> tuple[float, dict]:
     """Execute and check the notebooks as ``quatsym verify -j jobs`` does; total and per-notebook seconds."""
     from quatsym.tools import runner
@@ -292,6 +356,8 @@ def main(argv=None) -> int:
     sizes = EVAL_SAMPLES[:2] if args.quick else EVAL_SAMPLES
     ev = bench_evaluation(sizes, extra=not args.no_extra)
     co = bench_construction(extra=not args.no_extra)
+    om = bench_angular_velocity()
+    imp, loads_sympy = bench_import()
     from quatsym.tools import runner
 
     suite = None if args.quick else bench_notebooks(args.jobs or runner.default_jobs())
@@ -313,6 +379,16 @@ def main(argv=None) -> int:
         f"construction + 1 sample/segment, CircularBlend / scipy Slerp = {ratio:.2f}x "
         f"(target <= {TARGET_CONSTRUCTION_RATIO:g}x): "
         f"{verdict(ratio <= TARGET_CONSTRUCTION_RATIO)}"
+    )
+    r = om["CircularBlend body"]["min"] / om["RotationSpline(t, 1)"]["min"]
+    print(
+        f"angular velocity at {OMEGA_SAMPLES} samples, CircularBlend / RotationSpline(t, 1) = {r:.2f}x "
+        f"(target <= {TARGET_OMEGA_RATIO:g}x): {verdict(r <= TARGET_OMEGA_RATIO)}"
+    )
+    print(
+        f"import quatsym {imp:.3f} s (target <= {TARGET_IMPORT_SECONDS:g} s): "
+        f"{verdict(imp <= TARGET_IMPORT_SECONDS)}; numeric use without sympy: "
+        f"{verdict(not loads_sympy)}"
     )
     if suite is not None:
         s, f, k = suite
