@@ -92,7 +92,6 @@ from .circle import CIRCLE_TOLERANCE, Circle, CircleCase, _float_circles, circle
 from .interpolation import (
     EXTRAPOLATE,
     angular_acceleration_of,
-    angular_velocity_of,
     locate_parameter,
     segment_of,
 )
