@@ -43,15 +43,22 @@ from __future__ import annotations
 import math
 import numbers
 from collections.abc import Callable, Sequence
-from typing import Any, TypeAlias
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
-import sympy
 from numpy.typing import ArrayLike
-from sympy.algebras.quaternion import Quaternion
 
-from .algebra import require_finite
 from .kinds import Kind, Scalar, kind_of, symbols_of
+
+if TYPE_CHECKING:
+    import sympy
+    from sympy.algebras.quaternion import Quaternion
+
+    from .algebra import require_finite
+else:  # imported on first use: ``import quatsym`` does not load sympy
+    from ._lazy import Quaternion, lazy_function, sympy
+
+    require_finite = lazy_function("quatsym.algebra", "require_finite")
 
 #: A control point: a scalar, a sympy Matrix or Quaternion, or a numpy point (array, list, tuple).
 Point: TypeAlias = Any

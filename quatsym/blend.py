@@ -79,15 +79,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy
 from numpy.typing import ArrayLike, NDArray
-from sympy.algebras.quaternion import Quaternion
 
 from . import numeric
-from .algebra import components
+from ._lazy import loaded_sympy
 from .circle import CIRCLE_TOLERANCE, Circle, CircleCase, _float_circles, circle_through
 from .interpolation import (
     EXTRAPOLATE,
@@ -97,6 +95,16 @@ from .interpolation import (
 )
 from .interpolation import slerp as exact_slerp
 from .keys import parse_keys
+
+if TYPE_CHECKING:
+    import sympy
+    from sympy.algebras.quaternion import Quaternion
+
+    from .algebra import components
+else:  # sympy is imported on first exact use: float keys never need it
+    from ._lazy import Quaternion, lazy_function, sympy
+
+    components = lazy_function("quatsym.algebra", "components")
 from .kinds import (
     QuaternionLike,
     Scalar,
@@ -147,7 +155,8 @@ def linear_parametrization(s: Any, beta: Any, theta: Any, side: str, share: Any 
 
 
 def _require_positive(x: Any, name: str) -> None:
-    if isinstance(x, sympy.Basic):
+    sp = loaded_sympy()
+    if sp is not None and isinstance(x, sp.Basic):
         if x.is_positive is False:
             raise ValueError(f"{name} must be positive, got {x}")
     elif not np.all(np.asarray(x, dtype=float) > 0):

@@ -74,16 +74,25 @@ from __future__ import annotations
 import enum
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy
 from numpy.typing import ArrayLike, NDArray
-from sympy.algebras.quaternion import Quaternion
 
 from . import numeric
-from .algebra import as_quaternion, components, require_unit
 from .kinds import Kind, QuaternionLike, Scalar, kind_of
+
+if TYPE_CHECKING:
+    import sympy
+    from sympy.algebras.quaternion import Quaternion
+
+    from .algebra import as_quaternion, components, require_unit
+else:  # sympy and the exact algebra are imported on first exact use
+    from ._lazy import Quaternion, lazy_function, sympy
+
+    as_quaternion = lazy_function("quatsym.algebra", "as_quaternion")
+    components = lazy_function("quatsym.algebra", "components")
+    require_unit = lazy_function("quatsym.algebra", "require_unit")
 
 __all__ = [
     "CIRCLE_TOLERANCE",
@@ -156,10 +165,17 @@ _THETA_IS_ALPHA = (False, True, False, True, False)
 # --------------------------------------------------------------------------
 
 
+class _LazyPi:
+    """``sympy.pi``, looked up on first use (a class attribute of :class:`_Exact`)."""
+
+    def __get__(self, obj: object, owner: type) -> Any:
+        return sympy.pi
+
+
 class _Exact:
     """sympy arithmetic on 4×1 Matrices; comparisons decided exactly."""
 
-    pi = sympy.pi
+    pi: Any = _LazyPi()
 
     @staticmethod
     def dot(a: Any, b: Any) -> Any:
@@ -278,7 +294,9 @@ class _Symbolic(_Exact):
     def simp_vec(a: Any) -> Any:
         return a
 
-    sqrt = staticmethod(sympy.sqrt)
+    @staticmethod
+    def sqrt(x: Any) -> Any:
+        return sympy.sqrt(x)
 
 
 def _simp(x: Any) -> Any:

@@ -35,16 +35,28 @@ from __future__ import annotations
 import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, TypeAlias
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
-import sympy
 from numpy.typing import ArrayLike, NDArray
-from sympy.algebras.quaternion import Quaternion
 
 from . import numeric
-from .algebra import components, conjugate, dot, is_numeric, require_unit
-from .exponential import power
+
+if TYPE_CHECKING:
+    import sympy
+    from sympy.algebras.quaternion import Quaternion
+
+    from .algebra import components, conjugate, dot, is_numeric, require_unit
+    from .exponential import power
+else:  # sympy and the exact algebra are imported on first exact use (the float curves need neither)
+    from ._lazy import Quaternion, lazy_function, sympy
+
+    components = lazy_function("quatsym.algebra", "components")
+    conjugate = lazy_function("quatsym.algebra", "conjugate")
+    dot = lazy_function("quatsym.algebra", "dot")
+    is_numeric = lazy_function("quatsym.algebra", "is_numeric")
+    require_unit = lazy_function("quatsym.algebra", "require_unit")
+    power = lazy_function("quatsym.exponential", "power")
 from .kinds import (
     QuaternionLike,
     Scalar,

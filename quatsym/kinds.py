@@ -34,12 +34,18 @@ from __future__ import annotations
 import enum
 import numbers
 from collections.abc import Iterator, Sequence
-from typing import Any, TypeAlias
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
-import sympy
 from numpy.typing import ArrayLike, NDArray
-from sympy.algebras.quaternion import Quaternion
+
+from ._lazy import loaded_sympy
+
+if TYPE_CHECKING:
+    import sympy
+    from sympy.algebras.quaternion import Quaternion
+else:  # sympy is imported on first symbolic use (no object can be a sympy object before)
+    from ._lazy import Quaternion, sympy
 
 __all__ = [
     "Kind",
@@ -58,12 +64,15 @@ __all__ = [
     "VectorLike",
 ]
 
-#: A real scalar of either path: a Python or numpy number, or a sympy expression.
-Scalar: TypeAlias = float | sympy.Expr
-#: A quaternion: a sympy ``Quaternion``, a 4-sequence ``(w, x, y, z)`` or an array (4,).
-QuaternionLike: TypeAlias = Quaternion | Sequence[Any] | np.ndarray | sympy.MatrixBase
-#: A vector of Im H = R³: a pure ``Quaternion``, a 3-sequence or an array (3,).
-VectorLike: TypeAlias = Quaternion | Sequence[Any] | np.ndarray | sympy.MatrixBase
+if TYPE_CHECKING:
+    #: A real scalar of either path: a Python or numpy number, or a sympy expression.
+    Scalar: TypeAlias = float | sympy.Expr
+    #: A quaternion: a sympy ``Quaternion``, a 4-sequence ``(w, x, y, z)`` or an array (4,).
+    QuaternionLike: TypeAlias = Quaternion | Sequence[Any] | np.ndarray | sympy.MatrixBase
+    #: A vector of Im H = R³: a pure ``Quaternion``, a 3-sequence or an array (3,).
+    VectorLike: TypeAlias = Quaternion | Sequence[Any] | np.ndarray | sympy.MatrixBase
+else:  # annotations only (``from __future__ import annotations``); no sympy at run time
+    Scalar = QuaternionLike = VectorLike = Any
 
 
 class Kind(enum.Enum):
@@ -80,9 +89,10 @@ class Kind(enum.Enum):
 
 def _leaves(x: object) -> Iterator[object]:
     """The scalars inside ``x`` (a non-object numpy array is one leaf, classified by dtype)."""
-    if isinstance(x, Quaternion):
+    sp = loaded_sympy()
+    if sp is not None and isinstance(x, sp.Quaternion):
         yield from (x.a, x.b, x.c, x.d)
-    elif isinstance(x, sympy.MatrixBase):
+    elif sp is not None and isinstance(x, sp.MatrixBase):
         yield from x
     elif isinstance(x, np.ndarray):
         if x.dtype == object:
@@ -104,12 +114,13 @@ def _leaf_kind(x: object) -> Kind:
         if x.dtype.kind in "fc":
             return Kind.FLOAT
         raise TypeError(f"cannot classify a numpy array of dtype {x.dtype}: coordinates must be numbers")
-    if isinstance(x, sympy.Basic):
-        if isinstance(x, sympy.logic.boolalg.BooleanAtom):
+    sp = loaded_sympy()
+    if sp is not None and isinstance(x, sp.Basic):
+        if isinstance(x, sp.logic.boolalg.BooleanAtom):
             return Kind.EXACT
         if not getattr(x, "is_number", False):
             return Kind.SYMBOLIC
-        return Kind.FLOAT if x.has(sympy.Float) else Kind.EXACT
+        return Kind.FLOAT if x.has(sp.Float) else Kind.EXACT
     if isinstance(x, (bool, np.bool_, numbers.Rational)):  # int, numpy integers, Fraction
         return Kind.EXACT
     if isinstance(x, numbers.Number):  # float, numpy floating, complex, Decimal
@@ -203,6 +214,10 @@ def describe(x: object) -> str:
         return f"a numpy {type(x).__name__}"
     if isinstance(x, float):
         return "a Python float"
+    if loaded_sympy() is None:
+        if isinstance(x, Sequence) and not isinstance(x, (str, bytes)):
+            return f"a sequence with {kind_of(x).value} entries"
+        return f"{type(x).__name__} {x!r}"
     if isinstance(x, sympy.Float):
         return "a sympy Float"
     if isinstance(x, Quaternion):
@@ -258,7 +273,8 @@ def require_single_parameter(function: str, twin: str, name: str, t: object) -> 
     """
     if isinstance(t, np.ndarray) and t.ndim == 0:
         return t.item()
-    if isinstance(t, (np.ndarray, sympy.MatrixBase)) or (
+    sp = loaded_sympy()
+    if isinstance(t, np.ndarray) or (sp is not None and isinstance(t, sp.MatrixBase)) or (
         isinstance(t, Sequence) and not isinstance(t, (str, bytes))
     ):
         size = np.size(t) if isinstance(t, np.ndarray) else len(t)
@@ -271,9 +287,10 @@ def require_single_parameter(function: str, twin: str, name: str, t: object) -> 
 
 def _plain(x: object) -> object:
     """``x`` with sympy Quaternions and Matrices replaced by nested lists (for ``np.asarray``)."""
-    if isinstance(x, Quaternion):
+    sp = loaded_sympy()
+    if sp is not None and isinstance(x, sp.Quaternion):
         return [x.a, x.b, x.c, x.d]
-    if isinstance(x, sympy.MatrixBase):
+    if sp is not None and isinstance(x, sp.MatrixBase):
         return list(x) if 1 in x.shape else x.tolist()
     if isinstance(x, np.ndarray) and x.dtype == object:
         return [_plain(e) for e in x] if x.ndim else _plain(x.item())

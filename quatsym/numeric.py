@@ -25,8 +25,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .algebra import UNIT_TOLERANCE
 from .kinds import float_array
+
+#: unit means ``abs(|q| − 1) ≤ UNIT_TOLERANCE`` — the same value as
+#: :data:`quatsym.algebra.UNIT_TOLERANCE` (tested), defined here so that the
+#: float path does not import the exact algebra (and sympy).
+UNIT_TOLERANCE = 1e-9
 
 #: A float array of this module: quaternions (..., 4), vectors (..., 3) or scalars (...).
 Floats = NDArray[np.float64]
