@@ -59,20 +59,26 @@ curve.  ``shortest_path=True`` first flips signs so that ``⟨kᵢ, kᵢ₊₁�
 and then ``B(i) = ±kᵢ``.  ``scalar_first=False`` declares keys given scalar
 last, ``(x, y, z, w)`` (scipy's order and keyword).
 
-Rejected (``ValueError``): fewer than 2 keys, wrong shape, non-finite or
-non-unit keys, consecutive equal keys, consecutive antipodal keys ``kᵢ₊₁ =
-−kᵢ`` (the same rotation: the blend would make a full turn between them, and
-for ``n = 2`` slerp is not unique; with ``shortest_path=True`` they become a
-repeated key), ``kᵢ = kᵢ₊₂`` (no circle through three *distinct* points;
-insert another key or remove the repeat), and float triples too degenerate for
-an accurate circle (see :data:`quatsym.circle.CONDITION_LIMIT`); all "equal"
-and "antipodal" up to :data:`quatsym.circle.CIRCLE_TOLERANCE`.  If
-the two arcs of a segment are (nearly) antipodal at some ``s``, ``|Lᵢ(s) +
-Rᵢ(s)| ≤`` :data:`ANTIPODAL_TOLERANCE` (slerp not unique, or its weights
-``~ 1/sin Ω`` amplify rounding without bound; not met in practice), both
-evaluation (``B(t)``) and :meth:`CircularBlend.derivative` raise a
-``ValueError`` saying "antipodal".  ``t`` that is not a real number or array
+**Input classes.** Holds, dense (nearly collinear) triples, reversals (nods,
+A–B–A) and segments whose two arcs come near antipodal are decided at
+construction and blended with great-circle arcs instead of the circles there
+(each an option with the default ``"slerp"``, or ``"raise"``); the table is in
+the :class:`CircularBlend` docstring, the replacements made in
+``B.fallbacks``.  A constructed curve evaluates every ``t`` of its domain
+without raising.  Rejected (``ValueError``, naming the keys by their index in
+the user's sequence): fewer than 2 keys, wrong shape, non-finite or non-unit
+keys (tolerance by dtype, :func:`quatsym.keys.unit_tolerance`), consecutive
+antipodal keys ``kᵢ₊₁ = −kᵢ`` (the same rotation: the blend would make a full
+turn between them; ``shortest_path=True`` makes them a hold), and a fallback
+class whose option is ``"raise"``.  ``t`` that is not a real number or array
 of real numbers (a string, ``None``, a complex number) raises ``TypeError``.
+
+**Times.** ``times=`` gives key i the time ``tᵢ``; segment i runs over
+``[tᵢ, tᵢ₊₁]`` with ``s = (t − tᵢ)/(tᵢ₊₁ − tᵢ)``, and ``"c1"`` matches the
+rates in t (:func:`c1_parametrization`, ``share``), so the curve is C¹ in t
+for any times.  :meth:`CircularBlend.derivative` is dq/dt;
+:meth:`CircularBlend.angular_velocity` and
+:meth:`CircularBlend.angular_acceleration` follow scipy's ``RotationSpline``.
 """
 
 from __future__ import annotations

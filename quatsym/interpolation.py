@@ -9,9 +9,15 @@ rotation) is :func:`slerp_shortest`.  The float twins are
 Interpolating curves through keys q₀ … qₙ₋₁ (float path, vectorized over t,
 built only from :func:`quatsym.numeric.slerp`, ``log``, ``exp`` and
 ``multiply``), all with the calling convention of
-:class:`quatsym.CircularBlend`: the parameter ``t`` runs over ``[0, n − 1]``
-with ``q(i) = qᵢ``; a float ``t`` gives shape (4,), an array (m,) gives
-(m, 4); out-of-range or non-finite ``t`` raises ``ValueError``:
+:class:`quatsym.CircularBlend`: keys parsed once by
+:func:`quatsym.keys.parse_keys` (arrays of any float dtype, sympy numbers, a
+scipy ``Rotation``), the parameter ``t`` runs over the key times ``[t₀,
+tₙ₋₁]`` (``times=``, default ``0 … n − 1``) with ``q(tᵢ) = qᵢ``; a float
+``t`` gives shape (4,), an array (m,) gives (m, 4); non-finite ``t`` or ``t``
+outside the domain by more than :data:`END_ULPS` ulps raises ``ValueError``
+(``extrapolate="clamp"`` holds the end keys instead).  Each curve has
+``domain``, ``derivative`` (dq/dt, analytic), ``angular_velocity(t,
+frame)`` (analytic) and ``angular_acceleration(t, frame)``:
 
 * :class:`SlerpChain` — piecewise slerp (C⁰ at the keys);
 * :class:`Squad` — Shoemake's spherical quadrangle interpolation (C¹);
