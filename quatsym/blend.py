@@ -358,8 +358,10 @@ FALLBACKS = ("slerp", "raise")
 HOLD_RATIO = 1e-3
 
 #: An arc whose circle parameter spans more than this (rad) goes the long way
-#: round its circle: the triple is a **reversal** (its outer angle exceeds 135°).
-MAX_SPAN = 1.5 * np.pi
+#: round its circle: the triple is a **reversal** (an outer angle of the triangle exceeds
+#: MAX_SPAN/2 = 136.8°).  Deliberately not 3π/2: exact keys often have spans of exactly 3π/2,
+#: and a limit there would classify them by rounding.
+MAX_SPAN = 1.52 * np.pi
 
 #: The two arcs of a segment may not be farther apart than this angle (rad), on a
 #: grid of 65 values of s with a Lipschitz margin (else: an **antipodal** segment).
@@ -443,7 +445,7 @@ class CircularBlend:
     (sin φ ≤ ∛(noise/chord))  become slerp arcs, speeds matched; the tangent turns
                               by φ (``flat="slerp"``)
     reversal, nod, A–B–A      the circle would go the long way round (an arc        ValueError
-    (an arc spans > MAX_SPAN  spanning > 270°): its two arcs become slerp arcs,
+    (an arc spans > MAX_SPAN  spanning > 274°): its two arcs become slerp arcs,
     or a flat triple turning  C⁰ at the turning key (``reversal="slerp"``)
     back)
     antipodal arcs            the two arcs of a segment would pass within           ValueError
@@ -454,10 +456,9 @@ class CircularBlend:
     ``B.fallbacks`` lists every replacement made (:class:`Fallback`), with the
     keys by their index in the user's sequence.  Each ``"raise"`` refusal is a
     ``ValueError`` naming the keys and the remedy.  Path length: every segment
-    of an accepted curve is at most 3.4× (the arc bound
-    ``(MAX_SPAN/2)/sin(MAX_SPAN/2)`` = 3.33) the key-to-key angle plus the
-    blend's deviation (tested on random sequences: ≤ 4× the key-to-key angle,
-    hypothesis test in tests/test_blend_classes.py).
+    of an accepted curve is at most 4× the key-to-key angle (an arc spanning
+    MAX_SPAN is ``(MAX_SPAN/2)/sin(MAX_SPAN/2)`` = 3.49× its chord's angle;
+    tested on random sequences, hypothesis test in tests/test_blend_classes.py).
 
     Outputs are float64 and unit to a few ulps on every path (the formula is
     unit in exact arithmetic; the rounding is removed by normalizing).

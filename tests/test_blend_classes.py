@@ -22,7 +22,7 @@ RotationSpline = pytest.importorskip("scipy.spatial.transform").RotationSpline
 #: |B(t)| − 1 on every path: a few ulps.
 UNIT_PRECISION = 4 * np.finfo(float).eps
 #: the path of a segment is at most this multiple of its key-to-key angle (an arc spanning
-#: MAX_SPAN is (MAX_SPAN/2)/sin(MAX_SPAN/2) = 3.33 × its chord angle; measured max 3.32).
+#: MAX_SPAN is (MAX_SPAN/2)/sin(MAX_SPAN/2) = 3.49 × its chord angle).
 PATH_MULTIPLE = 4.0
 
 
@@ -349,3 +349,22 @@ def test_every_accepted_curve_is_unit_continuous_through_its_keys_and_bounded(ke
 
 def test_path_multiple_is_above_the_arc_bound():
     assert (MAX_SPAN / 2) / np.sin(MAX_SPAN / 2) < PATH_MULTIPLE
+
+
+def test_exact_keys_follow_the_same_fallbacks_as_their_floats():
+    """Notebook 06's reversing keys on a great circle (φ = 0, π/2, π, 3π/4): segment 1's arcs are
+    antipodal at s = 1/2 (circle 1 spans exactly 3π/2, inside MAX_SPAN); that segment becomes
+    slerp, exactly and in floats."""
+    import sympy
+
+    h = sympy.Rational(1, 2)
+    a, f = qs.Quaternion(h, h, h, h), qs.Quaternion(h, -h, h, -h)
+    keys = [a * sympy.cos(p) + f * sympy.sin(p) for p in (0, sympy.pi / 2, sympy.pi, 3 * sympy.pi / 4)]
+    for par in ("linear", "c1"):
+        B = CircularBlend(keys, parametrization=par)
+        assert [(x.reason, x.keys) for x in B.fallbacks] == [("antipodal", (1, 2))]
+        for i, s in ((0, sympy.Rational(1, 3)), (1, sympy.Rational(1, 2)), (2, sympy.Rational(1, 4))):
+            exact = np.array([float(c) for c in qs.components(B.segment_expr(i, s))])
+            assert np.allclose(exact, B(i + float(s)), atol=1e-12), (par, i)
+        left, right = B.segment_arcs(1, sympy.Symbol("s", real=True))
+        assert sympy.simplify(qs.norm_squared(left + right)) == 4  # L = R: no antipodal arcs
