@@ -418,10 +418,14 @@ _REMEDY = {
 
 def _omega(q: Floats, dq: Floats, body: bool) -> Floats:
     """Im(q̄ dq) (body) or Im(dq q̄) (space), rows (m, 4) → (m, 3); the real part is dropped."""
-    w, v = q[:, :1], q[:, 1:]
-    dw, dv = dq[:, :1], dq[:, 1:]
-    cross = np.cross(v, dv) if body else np.cross(dv, v)
-    return w * dv - dw * v - cross
+    w, x, y, z = q[:, 0:1], q[:, 1], q[:, 2], q[:, 3]
+    dw, dx, dy, dz = dq[:, 0:1], dq[:, 1], dq[:, 2], dq[:, 3]
+    out = w * dq[:, 1:] - dw * q[:, 1:]
+    sign = 1.0 if body else -1.0  # Im(q̄ dq) = w dv − dw v − v × dv; Im(dq q̄) = w dv − dw v + v × dv
+    out[:, 0] -= sign * (y * dz - z * dy)
+    out[:, 1] -= sign * (z * dx - x * dz)
+    out[:, 2] -= sign * (x * dy - y * dx)
+    return out
 
 
 class CircularBlend:

@@ -477,23 +477,6 @@ def random_unit_quaternions(n: int, seed: int = 0) -> Floats:
     return x / np.linalg.norm(x, axis=1, keepdims=True)
 
 
-def _df_dc(c: Floats, om: Floats) -> Floats:
-    """∂/∂c [sin(cΩ)/sin Ω] = cos(cΩ) Ω / sin Ω."""
-    return np.cos(c * om) / np.sinc(om / np.pi)
-
-
-def _df_dom(c: Floats, om: Floats) -> Floats:
-    """∂/∂Ω [sin(cΩ)/sin Ω]; a two-term series below Ω = 1e-2 (no cancellation)."""
-    small = om < 1e-2
-    o = np.where(small, 1.0, om)
-    so = np.sin(o)
-    out = (c * np.cos(c * o) * so - np.sin(c * o) * np.cos(o)) / (so * so)
-    if small.any():
-        cs, oms = (c[small] if np.ndim(c) else c), om[small]
-        out[small] = cs * ((1 - cs**2) * oms / 3 + 4 * (7 / 360 - cs**2 / 36 + cs**4 / 120) * oms**3)
-    return out
-
-
 def slerp_derivative(
     p: Floats, dp: Floats, q: Floats, dq: Floats, c: ArrayLike, dc: ArrayLike
 ) -> tuple[Floats, Floats]:
@@ -523,14 +506,32 @@ def slerp_derivative(
     with np.errstate(invalid="ignore", divide="ignore"):
         dom = np.where(nd > 0, np.einsum("...c,...c->...", diff, dp - dq) / (nd * ns / 2), 0.0)
     c0 = 1 - c
-    f0, f1 = slerp_weight(c0, om), slerp_weight(c, om)
+    # the trigonometry once: sin/cos of Ω, cΩ and (1 − c)Ω serve f, ∂_c f and ∂_Ω f of both weights
+    so, co = np.sin(om), np.cos(om)
+    s1, k1 = np.sin(c * om), np.cos(c * om)
+    s0, k0 = np.sin(c0 * om), np.cos(c0 * om)
+    zero = so == 0
+    inv = 1.0 / np.where(zero, 1.0, so)
+    f1 = np.where(zero, c, s1 * inv)
+    f0 = np.where(zero, c0, s0 * inv)
+    om_inv = np.where(zero, 1.0, om * inv)  # Ω / sin Ω
+    fc1, fc0 = k1 * om_inv, k0 * om_inv
+    inv2 = inv * inv
+    fo1 = (c * k1 * so - s1 * co) * inv2
+    fo0 = (c0 * k0 * so - s0 * co) * inv2
+    small = om < 1e-2
+    if small.any():  # two-term series (no cancellation)
+        oms = om[small]
+        for fo, cc in ((fo1, c), (fo0, c0)):
+            cs = cc[small] if np.ndim(cc) else cc
+            fo[small] = cs * ((1 - cs**2) * oms / 3 + 4 * (7 / 360 - cs**2 / 36 + cs**4 / 120) * oms**3)
     value = f0[..., None] * p + f1[..., None] * q
     value = value / np.sqrt(np.einsum("...c,...c->...", value, value))[..., None]
     d = (
         f0[..., None] * dp
         + f1[..., None] * dq
-        + (dc * _df_dc(c, om))[..., None] * q
-        - (dc * _df_dc(c0, om))[..., None] * p
-        + (_df_dom(c0, om)[..., None] * p + _df_dom(c, om)[..., None] * q) * dom[..., None]
+        + (dc * fc1)[..., None] * q
+        - (dc * fc0)[..., None] * p
+        + (fo0[..., None] * p + fo1[..., None] * q) * dom[..., None]
     )
     return value, d
