@@ -602,6 +602,19 @@ class SlerpChain(_KeyCurve):
         p, q = self.keys[i], self.keys[i + 1]
         return numeric.slerp_derivative(p, _zeros(p), q, _zeros(q), s, np.ones_like(s))
 
+    def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
+        """0, analytically: on segment i, q = qᵢ exp(s v) turns about the fixed axis v at a constant rate.
+
+        >>> SlerpChain([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]).angular_acceleration([0.5, 1.5])
+        array([[0., 0., 0.],
+               [0., 0., 0.]])
+        """
+        if frame not in ("body", "space"):
+            raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+        a, scalar, _ = locate_parameter(t, self.times, self.extrapolate)
+        out = np.zeros((a.size, 3))
+        return out[0] if scalar else out
+
 
 class Squad(_KeyCurve):
     """Squad(qᵢ, qᵢ₊₁, sᵢ, sᵢ₊₁; h) = Slerp(Slerp(qᵢ, qᵢ₊₁; h), Slerp(sᵢ, sᵢ₊₁; h); 2h(1 − h)).
