@@ -95,7 +95,6 @@ from ._lazy import loaded_sympy
 from .circle import CIRCLE_TOLERANCE, Circle, CircleCase, _float_circles, circle_through
 from .interpolation import (
     EXTRAPOLATE,
-    angular_acceleration_of,
     locate_parameter,
     segment_of,
 )
@@ -414,6 +413,16 @@ _REMEDY = {
     "antipodal": "the two arcs of the segment come close to antipodal; pass antipodal='slerp' (the "
     "default) for a slerp segment, or add a key in the segment",
 }
+
+
+def _rq2(s: Floats, a: Floats, b: Floats) -> tuple[Floats, Floats, Floats]:
+    """(φ, φ′, φ″) of :func:`rational_quadratic` (no checks)."""
+    m = s * (1 - s)
+    den = 1 + (a + b - 2) * m
+    num = b * s * s + 2 * m + a * (1 - s) ** 2
+    dnum = 2 * b * s + 2 * (1 - 2 * s) - 2 * a * (1 - s)
+    dden = (a + b - 2) * (1 - 2 * s)
+    return (s * s + a * m) / den, num / den**2, (dnum * den - 2 * num * dden) / den**3
 
 
 def _omega(q: Floats, dq: Floats, body: bool) -> Floats:
@@ -961,17 +970,48 @@ class CircularBlend:
         return out[0] if scalar else out
 
     def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> Floats:
-        """dω/dt in the given frame (α_space = R α_body; ``"body"`` is RotationSpline's ``(t, 2)``).
+        """dω/dt, analytic: ``"body"`` 2 Im(B̄ B″) (RotationSpline's ``(t, 2)``), ``"space"`` 2 Im(B″ B̄).
 
-        Computed from the analytic ω by a fourth-order central difference in t
-        with step 1e-3 × the segment's duration (one-sided inside the domain
-        at its ends; a knot uses segment i, like :meth:`derivative`).
+        (B̄′B′ = |B′|² is real, so dω_body/dt = 2 Im(B̄ B″), and α_space = R α_body.)
+        B″ is the second derivative through slerp and the arcs
+        (:func:`quatsym.numeric.slerp_second_derivative`), divided by the
+        segment's duration squared; a knot uses segment i, like :meth:`derivative`.
 
         >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 0, 0, 1]]))   # constant ω
-        >>> bool(np.allclose(B.angular_acceleration(0.5), 0, atol=1e-9))
+        >>> bool(np.allclose(B.angular_acceleration(0.5), 0, atol=1e-12))
         True
         """
-        return angular_acceleration_of(self, t, frame)
+        if frame not in ("body", "space"):
+            raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+        scalar, seg, s, inv_h, outside = self._locate(t)
+        out = np.empty((s.size, 3))
+        for k in range(0, s.size, self.CHUNK):
+            sl = slice(k, k + self.CHUNK)
+            a, da, dda, b, db, ddb = self._arcs2(seg[sl], s[sl])
+            value, _, d2 = numeric.slerp_second_derivative(a, da, dda, b, db, ddb, s[sl])
+            value = value / np.sqrt(np.einsum("mc,mc->m", value, value))[:, None]
+            out[sl] = _omega(value, d2, frame == "body") * (2 * inv_h[sl] ** 2)[:, None]
+        out[outside] = 0.0
+        return out[0] if scalar else out
+
+    def _arcs2(self, seg: NDArray[np.intp], s: Floats) -> tuple[Floats, Floats, Floats, Floats, Floats, Floats]:
+        """(L, L′, L″, R, R′, R″) of segments ``seg`` at ``s`` (s-derivatives, arrays (m, 4))."""
+        XL, XR, L0, L1, R0, R1, LA, LB, RA, RB = self._tables
+        x6 = self._x6[seg]
+        out = []
+        for t0, t1, fa, fb, r in ((L0, L1, LA, LB, 0), (R0, R1, RA, RB, 3)):
+            span = t1[seg] - t0[seg]
+            if self.parametrization == "linear":
+                phi, dphi, ddphi = s, np.ones_like(s), np.zeros_like(s)
+            else:
+                phi, dphi, ddphi = _rq2(s, fa[seg], fb[seg])
+            tau, dtau, ddtau = t0[seg] + span * phi, span * dphi, span * ddphi
+            c, si = np.cos(tau)[:, None], np.sin(tau)[:, None]
+            u, v = x6[:, r + 1], x6[:, r + 2]
+            tangent = -si * u + c * v
+            out += [x6[:, r] + c * u + si * v, dtau[:, None] * tangent,
+                    ddtau[:, None] * tangent - (dtau**2)[:, None] * (c * u + si * v)]
+        return out[0], out[1], out[2], out[3], out[4], out[5]
 
     # ---------------------------------------------------------------- exact
 

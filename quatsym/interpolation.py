@@ -16,8 +16,9 @@ tₙ₋₁]`` (``times=``, default ``0 … n − 1``) with ``q(tᵢ) = qᵢ``; a
 ``t`` gives shape (4,), an array (m,) gives (m, 4); non-finite ``t`` or ``t``
 outside the domain by more than :data:`END_ULPS` ulps raises ``ValueError``
 (``extrapolate="clamp"`` holds the end keys instead).  Each curve has
-``domain``, ``derivative`` (dq/dt, analytic), ``angular_velocity(t,
-frame)`` (analytic) and ``angular_acceleration(t, frame)``:
+``domain``, ``derivative`` (dq/dt), ``angular_velocity(t, frame)`` and
+``angular_acceleration(t, frame)``, all analytic (:func:`angular_acceleration_of`
+is the finite-difference reference they are tested against):
 
 * :class:`SlerpChain` — piecewise slerp (C⁰ at the keys);
 * :class:`Squad` — Shoemake's spherical quadrangle interpolation (C¹);
@@ -377,7 +378,7 @@ ACCELERATION_STEP = 1e-3
 
 
 def angular_acceleration_of(curve: Any, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
-    """dω/dt by a 4th-order difference of the analytic ω inside each segment (one-sided at its ends).
+    """dω/dt by a 4th-order difference of the analytic ω inside each segment (a reference for tests).
 
     The stencil stays in the segment that owns t (as ``derivative`` does at a
     knot): t + kδ with k ∈ {−2, −1, 1, 2} for interior points, k ∈ {0 … 4}
@@ -526,12 +527,29 @@ class _KeyCurve:
         return angular_velocity_of(self, t, frame)
 
     def angular_acceleration(self, t: ArrayLike, frame: str = "body") -> NDArray[np.float64]:
-        """dω/dt (:func:`angular_acceleration_of`: a 4th-order difference of the analytic ω).
+        """dω/dt, analytic: ``"body"`` 2 Im(q̄ q″) (RotationSpline's ``(t, 2)``), ``"space"`` 2 Im(q″ q̄).
 
-        >>> bool(np.allclose(SlerpChain([[1, 0, 0, 0], [0, 0, 0, 1]]).angular_acceleration(0.5), 0))
+        q″ by the chain rule through each slerp
+        (:func:`quatsym.numeric.slerp_second_derivative`); a knot uses segment i.
+
+        >>> bool(np.allclose(Squad([[1, 0, 0, 0], [0, 0, 0, 1]]).angular_acceleration(0.5), 0))
         True
         """
-        return angular_acceleration_of(self, t, frame)
+        if frame not in ("body", "space"):
+            raise ValueError(f"frame must be 'body' or 'space', got {frame!r}")
+        i, s, scalar, inv_h, outside = self._locate(t)
+        value, _, d2 = self._segment_second(i, s)
+        value = value / np.linalg.norm(value, axis=-1, keepdims=True)
+        conj = numeric.conjugate(value)
+        w = numeric.multiply(conj, d2) if frame == "body" else numeric.multiply(d2, conj)
+        out = 2 * w[:, 1:] * (inv_h**2)[:, None]
+        out[outside] = 0.0
+        return out[0] if scalar else out
+
+    def _segment_second(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:  # pragma: no cover
+        raise NotImplementedError
 
     def _segment(self, i: NDArray[np.intp], s: NDArray[np.float64]) -> NDArray[np.float64]:  # pragma: no cover
         raise NotImplementedError
@@ -701,6 +719,15 @@ class Squad(_KeyCurve):
         middle, d_middle = numeric.slerp_derivative(c[i], z, c[i + 1], z, s, one)
         return numeric.slerp_derivative(outer, d_outer, middle, d_middle, 2 * s * (1 - s), 2 - 4 * s)
 
+    def _segment_second(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        q, c = self.keys, self.inner
+        z = _zeros(q[i])
+        o, do, ddo = numeric.slerp_second_derivative(q[i], z, z, q[i + 1], z, z, s)
+        m, dm, ddm = numeric.slerp_second_derivative(c[i], z, z, c[i + 1], z, z, s)
+        return numeric.slerp_second_derivative(o, do, ddo, m, dm, ddm, 2 * s * (1 - s), 2 - 4 * s, -4.0)
+
 
 class BezierS3(_KeyCurve):
     """Cubic Bézier on S³ through the keys: de Casteljau with slerp on qᵢ, aᵢ, bᵢ₊₁, qᵢ₊₁.
@@ -825,6 +852,16 @@ class BezierS3(_KeyCurve):
         while len(jets) > 1:
             jets = [numeric.slerp_derivative(p, dp, r, dr, s, one)
                     for (p, dp), (r, dr) in zip(jets[:-1], jets[1:], strict=True)]
+        return jets[0]
+
+    def _segment_second(
+        self, i: NDArray[np.intp], s: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        points = [self.keys[i], self.a[i], self.b[i + 1], self.keys[i + 1]]
+        jets = [(p, _zeros(p), _zeros(p)) for p in points]
+        while len(jets) > 1:
+            jets = [numeric.slerp_second_derivative(p, dp, ddp, r, dr, ddr, s)
+                    for (p, dp, ddp), (r, dr, ddr) in zip(jets[:-1], jets[1:], strict=True)]
         return jets[0]
 
 

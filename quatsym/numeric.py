@@ -535,3 +535,84 @@ def slerp_derivative(
         + (fo0[..., None] * p + fo1[..., None] * q) * dom[..., None]
     )
     return value, d
+
+
+def slerp_second_derivative(
+    p: Floats,
+    dp: Floats,
+    ddp: Floats,
+    q: Floats,
+    dq: Floats,
+    ddq: Floats,
+    c: Floats,
+    dc: ArrayLike = 1.0,
+    ddc: ArrayLike = 0.0,
+) -> tuple[Floats, Floats, Floats]:
+    """(B, B′, B″) of B = Slerp(p, q; c) for p(x), q(x) on S³ and c(x) (default c = x: c′ = 1, c″ = 0).
+
+    Written with u = Ω² (the weights f(c, Ω) = sin(cΩ)/sin Ω are even in Ω,
+    so H(c, u) = f(c, √u) is smooth at u = 0, the knots, where p = q):
+
+        B = H(1−c) p + H(c) q,   g(c) = H(c, u(x)),
+        g′ = H_c c′ + H_u u′,   g″ = H_cc c′² + 2 H_cu c′u′ + H_uu u′² + H_c c″ + H_u u″
+        (for the first weight, c → 1 − c),
+
+    and u = U(y), y = |p − q|², U′ = Ω/sin Ω, U″ = (sin Ω − Ω cos Ω)/(2 sin³ Ω);
+    two-term series below Ω = 1e-2.  Arrays (m, 4), c (m,).
+
+    >>> p, q, z = np.array([[1., 0, 0, 0]]), np.array([[0., 1, 0, 0]]), np.zeros((1, 4))
+    >>> B, d1, d2 = slerp_second_derivative(p, z, z, q, z, z, np.array([0.5]))
+    >>> bool(np.allclose(d2, -(np.pi / 2) ** 2 * B))
+    True
+    """
+    c = np.asarray(c, dtype=float)
+    diff = p - q
+    ddiff, dddiff = dp - dq, ddp - ddq
+    y = np.einsum("...c,...c->...", diff, diff)
+    summ = p + q
+    om = 2 * np.arctan2(np.sqrt(y), np.sqrt(np.einsum("...c,...c->...", summ, summ)))
+    dy = 2 * np.einsum("...c,...c->...", diff, ddiff)
+    ddy = 2 * np.einsum("...c,...c->...", ddiff, ddiff) + 2 * np.einsum("...c,...c->...", diff, dddiff)
+    so, co = np.sin(om), np.cos(om)
+    small = om < 1e-2
+    safe_s = np.where(small, 1.0, so)
+    safe_o = np.where(small, 1.0, om)
+    u1 = np.where(small, 1 + om**2 / 6, om / safe_s)  # U′ = Ω / sin Ω
+    u2 = np.where(small, 1 / 6 + om**2 / 15, (so - om * co) / (2 * safe_s**3))  # U″
+    du = u1 * dy
+    ddu = u2 * dy**2 + u1 * ddy
+    u = om**2
+
+    def parts(cc: Floats) -> tuple[Floats, Floats, Floats, Floats, Floats, Floats]:
+        """H, H_c, H_cc, H_u, H_cu, H_uu at (cc, u)."""
+        sc, kc = np.sin(cc * om), np.cos(cc * om)
+        h = np.where(small, cc * (1 + (1 - cc**2) * u / 6), sc / safe_s)
+        hc = np.where(small, 1 + (1 - 3 * cc**2) * u / 6, om * kc / safe_s)
+        hcc = -u * h
+        k2 = cc**4 / 120 - cc**2 / 36 + 7 / 360
+        # G_Ω, G_ΩΩ, G_cΩ (direct, Ω ≥ 1e-2), then H_u = G_Ω/(2Ω), H_cu = G_cΩ/(2Ω),
+        # H_uu = (G_ΩΩ − G_Ω/Ω)/(4Ω²)
+        g_o = (cc * kc * safe_s - sc * co) / safe_s**2
+        g_oo = (1 - cc**2) * sc / safe_s - 2 * co * (cc * kc * safe_s - sc * co) / safe_s**3
+        g_co = ((kc - cc * om * sc) * safe_s - om * kc * co) / safe_s**2
+        hu = np.where(small, cc * ((1 - cc**2) / 6 + 2 * k2 * u), g_o / (2 * safe_o))
+        hcu = np.where(small, (1 - 3 * cc**2) / 6 + 2 * u * (cc**4 / 24 - cc**2 / 12 + 7 / 360),
+                       g_co / (2 * safe_o))
+        huu = np.where(small, 2 * cc * k2, (g_oo - g_o / safe_o) / (4 * safe_o**2))
+        return h, hc, hcc, hu, hcu, huu
+
+    h0, hc0, hcc0, hu0, hcu0, huu0 = parts(1 - c)
+    h1, hc1, hcc1, hu1, hcu1, huu1 = parts(c)
+    g0, g1 = h0, h1
+    c1, cc1 = np.asarray(dc, dtype=float), np.asarray(ddc, dtype=float)
+    dg0 = -hc0 * c1 + hu0 * du
+    dg1 = hc1 * c1 + hu1 * du
+    ddg0 = hcc0 * c1**2 - 2 * hcu0 * c1 * du + huu0 * du**2 - hc0 * cc1 + hu0 * ddu
+    ddg1 = hcc1 * c1**2 + 2 * hcu1 * c1 * du + huu1 * du**2 + hc1 * cc1 + hu1 * ddu
+    def e(a: Floats) -> Floats:
+        return a[..., None]
+
+    value = e(g0) * p + e(g1) * q
+    d1 = e(dg0) * p + e(g0) * dp + e(dg1) * q + e(g1) * dq
+    d2 = e(ddg0) * p + 2 * e(dg0) * dp + e(g0) * ddp + e(ddg1) * q + 2 * e(dg1) * dq + e(g1) * ddq
+    return value, d1, d2
