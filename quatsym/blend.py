@@ -443,28 +443,26 @@ class CircularBlend:
     Every input class is decided at construction (never at evaluation; a
     constructed curve evaluates every t of its domain without raising):
 
-    ========================  ====================================================  ==============
-    input class               what the curve does (option, default)                 with "raise"
-    ========================  ====================================================  ==============
-    generic keys              the circle arcs of the method; G¹ (C¹ with "c1")      —
-    keys far apart            the same; consecutive keys with ``|kᵢ + kᵢ₊₁| ≤ 1e-9``  always refused
-                              (the same rotation) are refused: remedy
-                              ``shortest_path=True``
-    hold / near-duplicate     the two circles through the short side are replaced   ValueError
-    (chord ≤ HOLD_RATIO ×     by great-circle arcs: a pause, C⁰ at its keys
-    a neighbour, or ≤ 16 eps  (``hold="slerp"``); an exact repeat is constant
-    of the dtype)
-    near-collinear / dense    the great-circle limit of the circle: the two arcs    ValueError
-    (sin φ ≤ ∛(noise/chord))  become slerp arcs, speeds matched; the tangent turns
-                              by φ (``flat="slerp"``)
-    reversal, nod, A–B–A      the circle would go the long way round (an arc        ValueError
-    (an arc spans > MAX_SPAN  spanning > 274°): its two arcs become slerp arcs,
-    or a flat triple turning  C⁰ at the turning key (``reversal="slerp"``)
-    back)
-    antipodal arcs            the two arcs of a segment would pass within           ValueError
-    (∠(L, R) > 0.9π)          ARC_ANGLE_LIMIT of antipodal: that segment becomes
-                              Slerp(kᵢ, kᵢ₊₁), C⁰ at its ends (``antipodal="slerp"``)
-    ========================  ====================================================  ==============
+    =====================  =========================================================  ==============
+    input class            what the curve does (option, default)                      with "raise"
+    =====================  =========================================================  ==============
+    generic keys           the circle arcs of the method: G¹, C¹ with ``"c1"``        —
+    keys far apart         the same; consecutive keys with ‖kᵢ + kᵢ₊₁‖ ≤ 1e-9 (the    always refused
+                           same rotation) are refused, remedy ``shortest_path=True``
+    hold, near-duplicate   chord ≤ HOLD_RATIO × a neighbouring chord, or ≤ 16 eps     ValueError
+                           of the dtype: both circles through that side become
+                           great-circle arcs, a pause, C⁰ at its keys; an exact
+                           repeat is constant (``hold="slerp"``)
+    dense, near-collinear  chords collinear in R⁴ to sin φ ≤ ∛(eps/chord): the        ValueError
+                           circle's great-circle limit, slerp arcs with matched
+                           speeds; the tangent turns by φ (``flat="slerp"``)
+    reversal, nod, A–B–A   an arc would span more than MAX_SPAN (274°), the long      ValueError
+                           way round: both arcs of that circle become slerp arcs,
+                           C⁰ at the turning key (``reversal="slerp"``)
+    antipodal arcs         the two arcs of a segment come within 0.1π of antipodal    ValueError
+                           (ARC_ANGLE_LIMIT): that segment becomes Slerp(kᵢ, kᵢ₊₁),
+                           C⁰ at its ends (``antipodal="slerp"``)
+    =====================  =========================================================  ==============
 
     ``B.fallbacks`` lists every replacement made (:class:`Fallback`), with the
     keys by their index in the user's sequence.  Each ``"raise"`` refusal is a
