@@ -25,8 +25,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .algebra import UNIT_TOLERANCE
 from .kinds import float_array
+
+#: unit means ``abs(|q| − 1) ≤ UNIT_TOLERANCE`` — the same value as
+#: :data:`quatsym.algebra.UNIT_TOLERANCE` (tested), defined here so that the
+#: float path does not import the exact algebra (and sympy).
+UNIT_TOLERANCE = 1e-9
 
 #: A float array of this module: quaternions (..., 4), vectors (..., 3) or scalars (...).
 Floats = NDArray[np.float64]
@@ -47,6 +51,7 @@ __all__ = [
     "slerp_shortest",
     "slerp_weight",
     "slerp_weights",
+    "slerp_derivative",
     "require_unit",
     "random_unit_quaternions",
 ]
@@ -470,3 +475,144 @@ def random_unit_quaternions(n: int, seed: int = 0) -> Floats:
     """
     x = np.random.default_rng(seed).standard_normal((n, 4))
     return x / np.linalg.norm(x, axis=1, keepdims=True)
+
+
+def slerp_derivative(
+    p: Floats, dp: Floats, q: Floats, dq: Floats, c: ArrayLike, dc: ArrayLike
+) -> tuple[Floats, Floats]:
+    """(Slerp(p, q; c), d/dx Slerp(p, q; c)) for p(x), q(x) on S³ and c(x), by the chain rule.
+
+    With Ω = ∠(p, q) and f(c, Ω) = sin(cΩ)/sin Ω, Slerp = f(1−c) p + f(c) q and
+
+        d Slerp = f(1−c) p′ + f(c) q′ + c′ (∂_c f(c) q − ∂_c f(1−c) p)
+                  + Ω′ (∂_Ω f(1−c) p + ∂_Ω f(c) q),
+
+    Ω′ = (p − q)·(p′ − q′) / (|p − q| cos(Ω/2)) (0 where p = q, where
+    ∂_Ω f = 0).  Arrays (m, 4) and (m,); p, q unit, not antipodal (the caller
+    guarantees it).  The value is normalized; the derivative is the one of the
+    exact formula.
+
+    >>> p, q, z = np.array([[1., 0, 0, 0]]), np.array([[0., 1, 0, 0]]), np.zeros((1, 4))
+    >>> value, d = slerp_derivative(p, z, q, z, np.array([0.5]), np.array([1.0]))
+    >>> bool(np.allclose(d, [[-np.pi / 4 * 2 ** 0.5, np.pi / 4 * 2 ** 0.5, 0, 0]]))
+    True
+    """
+    c = np.asarray(c, dtype=float)
+    dc = np.asarray(dc, dtype=float)
+    diff, summ = p - q, p + q
+    nd = np.sqrt(np.einsum("...c,...c->...", diff, diff))
+    ns = np.sqrt(np.einsum("...c,...c->...", summ, summ))
+    om = 2 * np.arctan2(nd, ns)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        dom = np.where(nd > 0, np.einsum("...c,...c->...", diff, dp - dq) / (nd * ns / 2), 0.0)
+    c0 = 1 - c
+    # the trigonometry once: sin/cos of Ω, cΩ and (1 − c)Ω serve f, ∂_c f and ∂_Ω f of both weights
+    so, co = np.sin(om), np.cos(om)
+    s1, k1 = np.sin(c * om), np.cos(c * om)
+    s0, k0 = np.sin(c0 * om), np.cos(c0 * om)
+    zero = so == 0
+    inv = 1.0 / np.where(zero, 1.0, so)
+    f1 = np.where(zero, c, s1 * inv)
+    f0 = np.where(zero, c0, s0 * inv)
+    om_inv = np.where(zero, 1.0, om * inv)  # Ω / sin Ω
+    fc1, fc0 = k1 * om_inv, k0 * om_inv
+    inv2 = inv * inv
+    fo1 = (c * k1 * so - s1 * co) * inv2
+    fo0 = (c0 * k0 * so - s0 * co) * inv2
+    small = om < 1e-2
+    if small.any():  # two-term series (no cancellation)
+        oms = om[small]
+        for fo, cc in ((fo1, c), (fo0, c0)):
+            cs = cc[small] if np.ndim(cc) else cc
+            fo[small] = cs * ((1 - cs**2) * oms / 3 + 4 * (7 / 360 - cs**2 / 36 + cs**4 / 120) * oms**3)
+    value = f0[..., None] * p + f1[..., None] * q
+    value = value / np.sqrt(np.einsum("...c,...c->...", value, value))[..., None]
+    d = (
+        f0[..., None] * dp
+        + f1[..., None] * dq
+        + (dc * fc1)[..., None] * q
+        - (dc * fc0)[..., None] * p
+        + (fo0[..., None] * p + fo1[..., None] * q) * dom[..., None]
+    )
+    return value, d
+
+
+def slerp_second_derivative(
+    p: Floats,
+    dp: Floats,
+    ddp: Floats,
+    q: Floats,
+    dq: Floats,
+    ddq: Floats,
+    c: Floats,
+    dc: ArrayLike = 1.0,
+    ddc: ArrayLike = 0.0,
+) -> tuple[Floats, Floats, Floats]:
+    """(B, B′, B″) of B = Slerp(p, q; c) for p(x), q(x) on S³ and c(x) (default c = x: c′ = 1, c″ = 0).
+
+    Written with u = Ω² (the weights f(c, Ω) = sin(cΩ)/sin Ω are even in Ω,
+    so H(c, u) = f(c, √u) is smooth at u = 0, the knots, where p = q):
+
+        B = H(1−c) p + H(c) q,   g(c) = H(c, u(x)),
+        g′ = H_c c′ + H_u u′,   g″ = H_cc c′² + 2 H_cu c′u′ + H_uu u′² + H_c c″ + H_u u″
+        (for the first weight, c → 1 − c),
+
+    and u = U(y), y = |p − q|², U′ = Ω/sin Ω, U″ = (sin Ω − Ω cos Ω)/(2 sin³ Ω);
+    two-term series below Ω = 1e-2.  Arrays (m, 4), c (m,).
+
+    >>> p, q, z = np.array([[1., 0, 0, 0]]), np.array([[0., 1, 0, 0]]), np.zeros((1, 4))
+    >>> B, d1, d2 = slerp_second_derivative(p, z, z, q, z, z, np.array([0.5]))
+    >>> bool(np.allclose(d2, -(np.pi / 2) ** 2 * B))
+    True
+    """
+    c = np.asarray(c, dtype=float)
+    diff = p - q
+    ddiff, dddiff = dp - dq, ddp - ddq
+    y = np.einsum("...c,...c->...", diff, diff)
+    summ = p + q
+    om = 2 * np.arctan2(np.sqrt(y), np.sqrt(np.einsum("...c,...c->...", summ, summ)))
+    dy = 2 * np.einsum("...c,...c->...", diff, ddiff)
+    ddy = 2 * np.einsum("...c,...c->...", ddiff, ddiff) + 2 * np.einsum("...c,...c->...", diff, dddiff)
+    so, co = np.sin(om), np.cos(om)
+    small = om < 1e-2
+    safe_s = np.where(small, 1.0, so)
+    safe_o = np.where(small, 1.0, om)
+    u1 = np.where(small, 1 + om**2 / 6, om / safe_s)  # U′ = Ω / sin Ω
+    u2 = np.where(small, 1 / 6 + om**2 / 15, (so - om * co) / (2 * safe_s**3))  # U″
+    du = u1 * dy
+    ddu = u2 * dy**2 + u1 * ddy
+    u = om**2
+
+    def parts(cc: Floats) -> tuple[Floats, Floats, Floats, Floats, Floats, Floats]:
+        """H, H_c, H_cc, H_u, H_cu, H_uu at (cc, u)."""
+        sc, kc = np.sin(cc * om), np.cos(cc * om)
+        h = np.where(small, cc * (1 + (1 - cc**2) * u / 6), sc / safe_s)
+        hc = np.where(small, 1 + (1 - 3 * cc**2) * u / 6, om * kc / safe_s)
+        hcc = -u * h
+        k2 = cc**4 / 120 - cc**2 / 36 + 7 / 360
+        # G_Ω, G_ΩΩ, G_cΩ (direct, Ω ≥ 1e-2), then H_u = G_Ω/(2Ω), H_cu = G_cΩ/(2Ω),
+        # H_uu = (G_ΩΩ − G_Ω/Ω)/(4Ω²)
+        g_o = (cc * kc * safe_s - sc * co) / safe_s**2
+        g_oo = (1 - cc**2) * sc / safe_s - 2 * co * (cc * kc * safe_s - sc * co) / safe_s**3
+        g_co = ((kc - cc * om * sc) * safe_s - om * kc * co) / safe_s**2
+        hu = np.where(small, cc * ((1 - cc**2) / 6 + 2 * k2 * u), g_o / (2 * safe_o))
+        hcu = np.where(small, (1 - 3 * cc**2) / 6 + 2 * u * (cc**4 / 24 - cc**2 / 12 + 7 / 360),
+                       g_co / (2 * safe_o))
+        huu = np.where(small, 2 * cc * k2, (g_oo - g_o / safe_o) / (4 * safe_o**2))
+        return h, hc, hcc, hu, hcu, huu
+
+    h0, hc0, hcc0, hu0, hcu0, huu0 = parts(1 - c)
+    h1, hc1, hcc1, hu1, hcu1, huu1 = parts(c)
+    g0, g1 = h0, h1
+    c1, cc1 = np.asarray(dc, dtype=float), np.asarray(ddc, dtype=float)
+    dg0 = -hc0 * c1 + hu0 * du
+    dg1 = hc1 * c1 + hu1 * du
+    ddg0 = hcc0 * c1**2 - 2 * hcu0 * c1 * du + huu0 * du**2 - hc0 * cc1 + hu0 * ddu
+    ddg1 = hcc1 * c1**2 + 2 * hcu1 * c1 * du + huu1 * du**2 + hc1 * cc1 + hu1 * ddu
+    def e(a: Floats) -> Floats:
+        return a[..., None]
+
+    value = e(g0) * p + e(g1) * q
+    d1 = e(dg0) * p + e(g0) * dp + e(dg1) * q + e(g1) * dq
+    d2 = e(ddg0) * p + 2 * e(dg0) * dp + e(g0) * ddp + e(ddg1) * q + 2 * e(dg1) * dq + e(g1) * ddq
+    return value, d1, d2
