@@ -1,7 +1,9 @@
 """Tests for quatsym.sweeps at a small size: the stratified sweep, the gallery table, evaluation cost."""
 
 import numpy as np
+import pytest
 
+import quatsym as qs
 from quatsym.keysets import hard_keys, stratified_keys
 from quatsym.methods import METHODS
 from quatsym.sweeps import MEASURES, evaluation_cost, gallery_table, measure_samples, segment_samples, stratified_sweep
@@ -37,8 +39,11 @@ def test_gallery_table_reports_refusals_and_the_circle_case():
     g = hard_keys()
     rows = gallery_table({k: g[k] for k in ("hold_exact", "one_circle")}, {k: METHODS[k] for k in ("slerp", "blend")})
     by = {(r["case"], r["method"]): r for r in rows}
-    assert "consecutive equal keys" in str(by["hold_exact", "blend"]["refused"])
-    assert by["hold_exact", "slerp"]["refused"] == ""
+    # an exact hold is a pause (a documented fallback of the blend), not a refusal, for both methods
+    assert by["hold_exact", "blend"]["refused"] == by["hold_exact", "slerp"]["refused"] == ""
+    assert any(f.reason == "hold" for f in qs.CircularBlend(g["hold_exact"].keys).fallbacks)
+    with pytest.raises(ValueError, match="hold"):
+        qs.CircularBlend(g["hold_exact"].keys, hold="raise")
     # the circular blend reproduces keys on one circle; slerp cuts across it
     assert by["one_circle", "blend"]["truth_distance"] < 1e-6 < by["one_circle", "slerp"]["truth_distance"]
 

@@ -34,7 +34,7 @@ import numpy as np
 import sympy
 from sympy.algebras.quaternion import Quaternion
 
-from .. import bounds
+from ..bounds import bound
 from ..algebra import components
 from .proof import _flatten
 
@@ -236,7 +236,7 @@ class Witness:
         lines = [
             f"{status}: {self.claim}",
             f"  {where}, seed {self.seed}: " + "; ".join(self.samplers),
-            f"  max error / tolerance {bounds.bound(self.ratio, WITNESS_MARGIN)}; "
+            f"  max error / tolerance {bound(self.ratio, WITNESS_MARGIN)}; "
             f"tolerance {self.rtol:.0e}·scale + {self.tolerance:.0e}, scale = {self.scale_rule}",
         ]
         if self.nonfinite:
