@@ -4,7 +4,8 @@ import sympy as sp
 
 import quatsym as qs
 from quatsym.verify import search
-from quatsym.verify.kernel import Algebra, Relation, sign_of_number
+from quatsym.verify.kernel import Relation
+from quatsym.verify.polyview import Algebra, sign_of_number
 
 x, y, z = sp.symbols("x y z", real=True)
 p = qs.symbolic_quaternion("p")

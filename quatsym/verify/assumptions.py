@@ -85,9 +85,13 @@ class Constraint:
         if not isinstance(e, sympy.Expr) or isinstance(e, sympy.MatrixBase):
             raise TypeError(f"a Constraint needs a sympy expression, got {type(self.expr).__name__}")
         refuse_floats(e, "the constraint")
-        from .kernel import Algebra
+        from .kernel import CertificateError, is_polynomial
 
-        if not Algebra([e]).fraction(e).denom.is_ground:
+        try:
+            polynomial = is_polynomial(e)
+        except CertificateError as exc:
+            raise ValueError(f"the constraint {e} cannot be read exactly: {exc}") from None
+        if not polynomial:
             raise ValueError(f"a Constraint must be a polynomial, without division: multiply {e} = 0 by its "
                              f"denominator (and assume that it is nonzero)")
         object.__setattr__(self, "expr", e)
@@ -128,11 +132,17 @@ class AngleRange:
         refuse_floats([lo, hi], "the AngleRange bounds")
         if not (lo.is_number and hi.is_number and lo.is_real is not False and hi.is_real is not False):
             raise TypeError(f"AngleRange bounds must be real numbers, got [{self.lo}, {self.hi}]")
-        from .kernel import sign_of_number
+        from .kernel import CertificateError, compare
 
-        s = sign_of_number(hi - lo)
-        if s is None or s < 0 or (s == 0 and (self.open_lo or self.open_hi)):
-            raise ValueError(f"AngleRange needs lo < hi (lo ≤ hi if closed), got [{self.lo}, {self.hi}]")
+        try:
+            s = compare(hi, lo)
+        except CertificateError as exc:
+            raise ValueError(f"AngleRange bounds [{self.lo}, {self.hi}] cannot be read exactly: {exc}") from None
+        if s is None:
+            raise ValueError(f"AngleRange bounds [{self.lo}, {self.hi}]: the kernel cannot decide whether lo < hi "
+                             f"(rigorous intervals do not separate them)")
+        if s < 0 or (s == 0 and (self.open_lo or self.open_hi)):
+            raise ValueError(f"AngleRange needs lo < hi (lo ≤ hi if closed): [{self.lo}, {self.hi}] is empty")
         object.__setattr__(self, "lo", lo)
         object.__setattr__(self, "hi", hi)
 

@@ -1,165 +1,106 @@
-"""The proof kernel: a small checker of certificates, with no heuristics.
+"""The proof kernel: a small checker of certificates, on exact terms of its own.
 
 :func:`quatsym.verify.prove_zero` *searches* for a proof with anything that
-helps (Gröbner bases, rewriting); a verdict ``PROVEN`` is printed only after
-:func:`check` has accepted the :class:`Certificate` the search produced.  This
-module is the whole trusted part.  It uses exact polynomial arithmetic over
-the rationals (sympy's sparse polynomial rings), sympy's expression
-constructors (their automatic evaluation, e.g. ``sin(−x) = −sin x``)
-and ``xreplace`` — no ``simplify``, no numeric zero test.  A bug in the search
-can make it miss a proof; it cannot make the kernel accept a false one.
+helps (Gröbner bases, rewriting, sympy); a verdict ``PROVEN`` is printed only
+after :func:`check` has accepted the :class:`Certificate` the search produced.
+
+Size and trusted dependencies
+-----------------------------
+This module (about 850 lines) is the whole trusted part.  It depends on
+FLINT through python-flint (``fmpq_mpoly``: exact polynomials over ℚ; ``arb``:
+rigorous balls) and on Python's ``fractions``.  From sympy it only *reads*
+trees (``type``, ``.args``, ``.p``/``.q`` of rationals, the *declared*
+assumptions of symbols): it never calls a sympy constructor, ``xreplace``,
+``expand``, a zero test or a sign — sympy's automatic evaluation (which
+decides ``sign``, ``floor``, ``atan2`` branches numerically) is not trusted.
+It imports nothing from the search or the assumptions modules.
+
+Terms
+-----
+A claim is read into the kernel's terms: rationals, sums, products, integer
+powers and *atoms*.  An atom is a symbol, π, e, a root ``b^(1/q)``, a function
+``F(A, …)`` (sin, cos, …, sign, floor, Max …, and undefined ``f``), a
+derivative of an undefined function (the variables sorted: mixed partials
+commute, which assumes f is C² — stated in every verdict that has one), or an
+opaque node (integrals, limits, Piecewise …; equal only to itself).  Two atoms
+are equal when their heads are and their arguments have the same exact
+canonical polynomial (arguments are compared exactly, never numerically).
+Reading applies only these exact rules: ``sin``/``cos`` of ``B + mπ/2`` (the
+shift laws), of ``−B`` (parity), and at ``kπ/12`` (radicals); ``|−A| = |A|``,
+``|c·A| = |c|·|A|``; roots of rationals split into roots of primes
+(``√12 = 2·√3``); ``exp 0 = 1``, ``log 1 = 0``.  Every other function is an
+atom (``sign(u + log 4 − 2 log 2)`` stays ``sign(…)``).
+
+Signs and nonzero-ness of closed terms: *zero* only when the canonical
+polynomial is exactly 0 (roots of distinct primes are linearly independent);
+*positive / negative / nonzero* only when an arb ball (64 to 800 bits)
+excludes 0.  Anything else is undecided and the step is refused.
 
 Certificate format
 ------------------
-A :class:`Certificate` proves ``e = 0`` for every component ``e`` of a claim:
+* ``constraints`` — polynomial assumptions ``gᵢ = 0``; ``ranges`` — intervals
+  ``lo ≤ θ ≤ hi`` (:class:`Range`, either end open).
+* ``components`` — one :class:`ComponentCertificate` per claim component:
+  ``rewrites`` (each replaces every occurrence of ``old`` by ``new`` outside
+  opaque nodes, checked on the kernel's terms and licensed by ``rule``:
+  ``ideal`` (numerator of old − new = Σ cⱼ rⱼ), ``abs`` / ``abs-sin`` /
+  ``atan2`` (by range k, decided with arb), ``abs-nonneg`` (X ≥ 0 by its form),
+  ``sin-add`` / ``cos-add`` (addition laws)); ``result`` (must equal the
+  rewritten claim as a fraction); ``numerator`` N of the result; ``cofactors``
+  with ``N = Σ cⱼ rⱼ``.  Relations: ``('constraint', i)``, ``('pythagoras', X)``
+  (sin²X + cos²X − 1), ``('root', b**(1/q))`` ((b^(1/q))^q − b, b a polynomial).
+* ``conditions`` — every denominator, printed (``D ≠ 0``) or dismissed:
+  ``('positive',)`` by form and declared assumptions, ``('equals', P, N, M,
+  cofactors)``, ``('same-as', E, λ, N, Nₑ, cofactors)``, ``('range', k)``.
+* ``point`` — exact values of the symbols and undefined-function values where
+  every constraint is exactly 0, every range, declared assumption and printed
+  condition holds (decided as above): the assumptions are not vacuous.  Two
+  values of one function at arguments that are not *decidably* different are
+  refused.
+* ``atoms`` — ``(stand-in, atom)``: Dummy symbols that stand for atoms in
+  numerators and cofactors only.
 
-* ``constraints`` — the polynomial assumptions ``gᵢ = 0`` (expressions), and
-  ``ranges`` — the :class:`~quatsym.verify.AngleRange` assumptions.
-* ``components`` — one :class:`ComponentCertificate` per component:
+Declared symbol assumptions understood (and printed by the verdict): real,
+positive, negative, nonnegative, nonpositive, nonzero, integer, even, odd,
+rational (and finite, complex, commutative=True).  A symbol declaring anything
+else (polar, extended_*, zero, prime, commutative=False …) is refused; an
+undefined function may declare only real, positive, negative or nonzero.
 
-  - ``claim``: the component as stated;
-  - ``rewrites``: :class:`Rewrite` steps, each replacing every occurrence of a
-    subexpression ``old`` by ``new`` (``xreplace``), licensed by ``rule``:
-
-    - ``ideal``: ``A → B`` where the numerator of ``A − B`` is ``Σ cⱼ rⱼ``
-      (polynomial cofactors cⱼ, relations rⱼ as below);
-    - ``abs``: ``|θ| → θ`` if ``lo ≥ 0``, ``|θ| → −θ`` if ``hi ≤ 0`` (AngleRange k);
-    - ``abs-sin``: ``|sin θ| → sin θ`` if ``[lo, hi] ⊆ [0, π]`` (AngleRange k);
-    - ``atan2``: ``atan2(k sin θ, k cos θ) → θ`` if ``[lo, hi] ⊆ (−π, π]`` and the
-      factor k is positive by its form and declared assumptions (AngleRange k);
-    - ``abs-nonneg``: ``|X| → X`` if X is nonnegative by its form
-      (:func:`is_nonnegative_by_form`);
-    - ``sin-add``, ``cos-add``: ``sin(A + B) → sin A cos B + cos A sin B``,
-      ``cos(A + B) → cos A cos B − sin A sin B`` (the addition laws; data: A).
-
-    A rewrite acts only outside *opaque* nodes: every node that is not a sum,
-    product, power, undefined function ``f(…)`` or one of
-    :data:`TRANSPARENT_FUNCTIONS` (sin, cos, exp, log, atan2, ``Abs`` …) — so
-    derivatives, integrals, limits, sums, transforms, ``Piecewise`` … — is
-    replaced as a whole or not at all: equal values are not equal functions
-    inside a node that binds a variable.
-  - ``result``: the expression after the rewrites, and ``numerator``: its
-    numerator N as a fraction over the *atoms* (symbols and every
-    subexpression that is not a sum, product or integer power: ``sin X``,
-    ``√A``, ``atan2(Y, X)``, ``f(t)``, ``π`` …, each an independent variable),
-    with the denominators combined as written and nothing cancelled, so the
-    denominator is nonzero wherever the expression's own denominators are;
-  - ``cofactors``: pairs ``(rⱼ, cⱼ)`` with ``N = Σ cⱼ rⱼ``.  A relation ``rⱼ`` is
-    ``('constraint', i)`` (the polynomial ``gᵢ``), ``('pythagoras', X)``
-    (``sin²X + cos²X − 1``) or ``('root', b**(1/q))`` (``(b^(1/q))^q − b``, true
-    for the principal root; times the denominator of b).  Then N = 0 wherever
-    the assumptions hold.
-* ``conditions`` — every denominator ``D`` of the claim and of each rewritten
-  form (the base of every power whose exponent is not known to be ≥ 0, outside
-  opaque nodes; one that is identically 0 is refused), each a
-  :class:`Condition`: either
-  printed as ``holds where D ≠ 0``, or *dismissed*: ``('positive',)`` when D
-  is positive by its form and declared symbol assumptions (``r > 0``);
-  ``('equals', P, N, M, cofactors)`` when D = N/M (the kernel's fraction) and
-  ``N − P·M = Σ cⱼ rⱼ`` for a rational ``P ≠ 0`` or a P positive by its form
-  and declared assumptions (so D = P ≠ 0); ``('same-as', E,
-  λ, N, N_E, cofactors)`` when ``N − λ·N_E = Σ cⱼ rⱼ`` for the numerators of D
-  and of a printed condition E (so D ≠ 0 wherever E ≠ 0); ``('range', k)``
-  when D is θ, |θ|, sin θ or |sin θ| and AngleRange k keeps it away from 0
-  (e.g. 0 < θ < π for sin θ).
-* ``point`` — one real point (exact values for the symbols and function
-  atoms) where every constraint is exactly 0, every AngleRange and declared
-  symbol assumption holds and every printed condition is nonzero, so the
-  assumptions are satisfiable and the theorem is not vacuous.  Nonzero-ness
-  and signs of exact numbers are decided by interval arithmetic
-  (``mpmath.iv``, outward rounding), zeros by exact expansion only.  The
-  point gives values only to symbols, ``f(…)`` and ``f′(…)`` of undefined
-  functions (one value per function and argument), every value a real number,
-  and every declared assumption of a symbol (positive, integer, even …) holds.
-* ``atoms`` — the table ``(stand-in, atom)``: fresh symbols without assumptions
-  that stand for genuine atoms in numerators and cofactors, and nowhere else.
-
-The kernel first rebuilds the certificate from exact types (every field read
-once) and refuses Floats, ``oo``, ``zoo``, ``nan``, non-commuting symbols and
-matrix expressions anywhere in it.
-
-What the kernel cannot see: sympy evaluates some expressions when they are
-built, before any proof starts — ``x/x`` is ``1``, so its condition ``x ≠ 0``
-is lost.  Function atoms are independent values at one instant (any values
-of ``f(t), f′(t)`` are those of some smooth ``f``); ``atan2(0, 0)`` and other
-points where a function itself is undefined are outside every claim.
+What stays checked by this kernel alone (not by the Coq export): the reading
+of the claim, the rewrite licences other than ``ideal``, the side conditions and
+the point.  The ring identities (every ``Σ cⱼ rⱼ``) are exported by
+:func:`identities` to be re-checked by Coq's ``ring``.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any
 
-import mpmath
+import flint
 import sympy
 from sympy.core.function import AppliedUndef
-from sympy.polys.domains import QQ
-from sympy.polys.orderings import MonomialOrder, grevlex
-from sympy.polys.rings import PolyElement, ring
 
 __all__ = [
-    "CertificateError",
-    "Rewrite",
-    "Relation",
-    "Condition",
-    "ComponentCertificate",
-    "Certificate",
-    "check",
-    "explain",
-    "Algebra",
-    "denominators",
-    "TRANSPARENT_FUNCTIONS",
-    "is_transparent",
-    "mask_opaque",
-    "apply_rewrite",
-    "sign_of_number",
-    "is_declared_positive",
-    "is_real_by_form",
-    "is_nonnegative_by_form",
+    "CertificateError", "Rewrite", "Relation", "Condition", "ComponentCertificate", "Certificate", "Range",
+    "check", "explain", "identities", "read", "sign", "check_point", "check_counterexample", "value_text",
+    "declared_facts", "refused_assumption", "equal_terms", "fraction_of", "compare", "is_polynomial",
 ]
-
-#: Functions whose value depends only on the values of their arguments: a rewrite may act inside
-#: them.  Every other node (derivatives, integrals, limits, sums, transforms, Piecewise, …) is
-#: opaque: it may be replaced as a whole, never inside.
-TRANSPARENT_FUNCTIONS = (
-    sympy.sin, sympy.cos, sympy.tan, sympy.cot, sympy.sec, sympy.csc, sympy.asin, sympy.acos, sympy.atan,
-    sympy.acot, sympy.atan2, sympy.sinh, sympy.cosh, sympy.tanh, sympy.exp, sympy.log, sympy.Abs,
-    sympy.sign, sympy.re, sympy.im, sympy.conjugate, sympy.arg, sympy.floor, sympy.ceiling, sympy.Min,
-    sympy.Max,
-)
-
-
-def is_transparent(node: Any) -> bool:
-    """A node a rewrite may act inside: an atom, +, ×, a power, f(…) for an undefined or listed function."""
-    return (node.is_Atom or node.is_Add or node.is_Mul or node.is_Pow or isinstance(node, AppliedUndef)
-            or node.func in TRANSPARENT_FUNCTIONS)
-
-
-def mask_opaque(e: Any, keep: Any = None) -> tuple[Any, dict]:
-    """``e`` with every maximal opaque node (other than ``keep``) replaced by a fresh symbol, and the way back."""
-    hidden = {}
-    for node in sympy.preorder_traversal(e):
-        if not is_transparent(node) and node != keep and node not in hidden:
-            hidden[node] = sympy.Dummy("opaque")
-    masked = e.xreplace(hidden)
-    return masked, {d: n for n, d in hidden.items()}
-
-
-def apply_rewrite(e: Any, old: Any, new: Any) -> Any:
-    """Replace every occurrence of ``old`` in ``e`` that is not inside an opaque node by ``new``."""
-    masked, back = mask_opaque(e, keep=old)
-    return masked.xreplace({old: new}).xreplace(back)
 
 
 class CertificateError(ValueError):
     """A certificate that the kernel does not accept; the message names the failed step."""
 
 
+class _Undecided(Exception):
+    """An arb ball that does not decide, or a value that is not a real number."""
+
+
 @dataclass(frozen=True)
 class Relation:
-    """A generator of the ideal: ``('constraint', i)`` is gᵢ, ``('pythagoras', X)`` is sin²X + cos²X − 1,
-    ``('root', b**(1/q))`` is (b^(1/q))^q − b (times the denominator of b)."""
+    """A generator of the ideal: ``('constraint', i)``, ``('pythagoras', X)`` or ``('root', b**(1/q))``."""
 
     kind: str
     arg: Any
@@ -167,7 +108,7 @@ class Relation:
 
 @dataclass(frozen=True)
 class Rewrite:
-    """Replace every ``old`` by ``new``; ``rule`` and ``data`` say why that is true (see the module docstring)."""
+    """Replace every ``old`` by ``new``; ``rule`` and ``data`` say why that is true."""
 
     rule: str
     old: sympy.Expr
@@ -177,9 +118,7 @@ class Rewrite:
 
 @dataclass(frozen=True)
 class Condition:
-    """A denominator ``expr``: printed as ``expr ≠ 0`` (``dismissal`` None), or dismissed —
-    ``('positive',)``, ``('equals', P, N, M, cofactors)``, ``('same-as', e, λ, N, Nₑ, cofactors)`` or
-    ``('range', k)``."""
+    """A denominator ``expr``: printed (``dismissal`` None) or dismissed (see the module docstring)."""
 
     expr: sympy.Expr
     dismissal: tuple | None = None
@@ -194,6 +133,17 @@ class ComponentCertificate:
     result: sympy.Expr
     numerator: sympy.Expr
     cofactors: tuple
+
+
+@dataclass(frozen=True)
+class Range:
+    """``lo ≤ symbol ≤ hi`` (``<`` at an open end); the kernel's view of an AngleRange."""
+
+    symbol: Any
+    lo: Any
+    hi: Any
+    open_lo: bool = False
+    open_hi: bool = False
 
 
 @dataclass(frozen=True)
@@ -215,863 +165,1328 @@ class Certificate:
         return explain(self)
 
 
-def _t(e: Any) -> str:
-    from .assumptions import text
-
-    return text(e)
-
-
-def _relation_text(r: Relation, constraints: Sequence[Any]) -> str:
-    if r.kind == "constraint":
-        return f"g{r.arg}"
-    if r.kind == "pythagoras":
-        return f"(sin²({_t(r.arg)}) + cos²({_t(r.arg)}) − 1)"
-    return f"(({_t(r.arg)})^{_root_index(r.arg)} − {_t(r.arg.base)})"
-
-
-def _combination_text(cofactors: Sequence[tuple[Relation, Any]], constraints: Sequence[Any]) -> str:
-    if not cofactors:
-        return "0"
-    return " + ".join(f"({_t(c)})·{_relation_text(r, constraints)}" for r, c in cofactors)
-
-
-def explain(cert: Certificate) -> str:
-    """The certificate as text, to be read by hand: constraints, atoms, each step and its licence."""
-    lines = ["Certificate"]
-    for i, g in enumerate(cert.constraints):
-        lines.append(f"  constraint g{i} = {_t(g)}  (assumed = 0)")
-    for k, r in enumerate(cert.ranges):
-        lines.append(f"  range {k}: {r.label}")
-    for s, a in cert.atoms:
-        lines.append(f"  atom {s} = {_t(a)}")
-    for j, comp in enumerate(cert.components):
-        lines.append(f"  component {j}: {_t(comp.claim)} = 0")
-        for rw in comp.rewrites:
-            if rw.rule == "ideal":
-                why = "numerator of old − new = " + _combination_text(rw.data, cert.constraints)
-            elif rw.rule in ("sin-add", "cos-add"):
-                why = f"addition law with A = {_t(rw.data[0])}"
-            elif rw.rule == "abs-nonneg":
-                why = "the argument is nonnegative by its form"
-            elif rw.rule == "atan2":
-                why = f"range {rw.data[0]}, factor {_t(rw.data[1])} > 0"
-            else:
-                why = f"range {rw.data[0]}"
-            lines.append(f"    rewrite [{rw.rule}] {_t(rw.old)} → {_t(rw.new)}   ({why})")
-        if comp.rewrites:
-            lines.append(f"    result: {_t(comp.result)}")
-        lines.append(f"    numerator N = {_t(comp.numerator)}")
-        lines.append(f"    N = {_combination_text(comp.cofactors, cert.constraints)}")
-    for c in cert.conditions:
-        if c.dismissal is None:
-            lines.append(f"  condition: {_t(c.expr)} ≠ 0 (printed in the verdict)")
-        elif c.dismissal[0] == "positive":
-            lines.append(f"  condition: {_t(c.expr)} ≠ 0: positive by its form")
-        elif c.dismissal[0] == "equals":
-            lines.append(f"  condition: {_t(c.expr)} ≠ 0: it equals {_t(c.dismissal[1])} under the assumptions")
-        else:
-            lines.append(f"  condition: {_t(c.expr)} ≠ 0: a nonzero multiple of {_t(c.dismissal[1])}")
-    if cert.point:
-        lines.append("  a point where the assumptions hold: " + ", ".join(f"{a} = {_t(v)}" for a, v in cert.point))
-    return "\n".join(lines)
-
-
 # --------------------------------------------------------------------------
-# the polynomial view: atoms, fractions, relations
+# terms: ('q', Fraction) | ('+', terms) | ('*', terms) | ('^', term, int) | Atom
 # --------------------------------------------------------------------------
 
-
-def _collect_atoms(e: Any, out: set, alias: dict | None = None) -> None:
-    if e.is_Rational:
-        return
-    if e.is_Symbol:
-        out.add(alias.get(e, e) if alias else e)
-    elif e.is_Add or e.is_Mul:
-        for a in e.args:
-            _collect_atoms(a, out, alias)
-    elif e.is_Pow and e.exp.is_Integer:
-        _collect_atoms(e.base, out, alias)
-    elif e.is_Pow and e.exp.is_Rational:
-        out.add(sympy.Pow(e.base, sympy.Rational(1, e.exp.q)))
-    else:
-        out.add(e)
+ZERO, ONE = ("q", Fraction(0)), ("q", Fraction(1))
 
 
-class _BlockGrevlex(MonomialOrder):
-    """grevlex on the first k variables, then grevlex on the rest (an elimination order)."""
+class Atom:
+    """An atom: ``kind`` (sym, pi, E, I, root, fn, undef, deriv, opaque), ``head`` and canonical argument keys."""
 
-    alias = "block-grevlex"
-    is_global = True
+    __slots__ = ("kind", "head", "args", "key", "label", "_hash")
 
-    def __init__(self, k: int) -> None:
-        self.k = k
-
-    def __call__(self, m: tuple) -> tuple:
-        a, b = m[: self.k], m[self.k:]
-        return (sum(a), tuple(-x for x in reversed(a)), sum(b), tuple(-x for x in reversed(b)))
+    def __init__(self, kind: str, head: Any, args: tuple = ()) -> None:
+        self.kind, self.head, self.args = kind, head, args
+        self.key = (kind, head, args)
+        self._hash = hash(self.key)
+        name = head.__name__ if isinstance(head, type) else str(head)
+        self.label = name + ("(" + ", ".join(_key_label(a) for a in args) + ")" if args else "")
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, _BlockGrevlex) and other.k == self.k
+        return isinstance(other, Atom) and self._hash == other._hash and self.key == other.key
 
     def __hash__(self) -> int:
-        return hash(("block-grevlex", self.k))
+        return self._hash
+
+    def __repr__(self) -> str:
+        return self.label
 
 
-@dataclass(frozen=True)
-class Fraction:
-    """``numer / denom``, two polynomials of one ring."""
+# canonical polynomials (pure Python, for atom arguments): {monomial: Fraction}, a monomial a
+# frozenset of (atom, exponent); a key is (numerator, denominator) frozen, denominator normalized
 
-    numer: Any
-    denom: Any
-
-
-class Algebra:
-    """Expressions as fractions of polynomials over QQ in their atoms.
-
-    ``stand_in`` maps atoms to the symbols that stand for them in a
-    certificate's polynomials (``a₀ = sin(t)``); those symbols are read as the
-    atoms.  Generators: function atoms, then symbols (the search's Gröbner
-    bases use this block order to eliminate function atoms first).
-
-    >>> x, y = sympy.symbols('x y')
-    >>> A = Algebra([(x**2 - y**2) / (x - y)])
-    >>> f = A.fraction((x**2 - y**2) / (x - y))
-    >>> f.numer.as_expr(), f.denom.as_expr()
-    (x**2 - y**2, x - y)
-    """
-
-    def __init__(self, exprs: Iterable[Any], *, first: Iterable[sympy.Expr] = (),
-                 stand_in: dict | None = None) -> None:
-        stand_in = {} if stand_in is None else stand_in
-        alias = {s: a for a, s in stand_in.items() if s is not a}
-        atoms: set = set()
-        for e in exprs:
-            _collect_atoms(sympy.sympify(e), atoms, alias)
-        first = list(first)
-        rest = sorted(atoms - set(first), key=sympy.default_sort_key)
-        fns = [a for a in first if not a.is_Symbol] + [a for a in rest if not a.is_Symbol]
-        syms = [a for a in first if a.is_Symbol] + [a for a in rest if a.is_Symbol]
-        self.atoms = fns + syms
-        for a in self.atoms:
-            if a not in stand_in:
-                stand_in[a] = a if a.is_Symbol else sympy.Dummy(f"a{len(stand_in)}")
-        gens = [stand_in[a] for a in self.atoms] or [sympy.Dummy("one")]
-        k = len(fns)
-        order = grevlex if k in (0, len(self.atoms)) else _BlockGrevlex(k)
-        self.ring, *self.gens = ring(gens, QQ, order)
-        self.gen_of = dict(zip(self.atoms, self.gens, strict=False))
-        for s, a in alias.items():
-            if a in self.gen_of:
-                self.gen_of[s] = self.gen_of[a]
-        self.back = {stand_in[a]: a for a in self.atoms}
-
-    def fraction(self, e: Any) -> Fraction:
-        """``e`` as numerator/denominator polynomials, with the denominators combined as written.
-
-        Nothing is cancelled: the denominator is a product of the numerators
-        of the expression's own denominators (and of roots ``b^(1/q)`` in a
-        denominator), so it is nonzero wherever they all are.
-        """
-        n, dens = self._fraction(sympy.sympify(e))
-        d = self.ring.one
-        for poly, k in dens.values():
-            d *= poly**k
-        return Fraction(n, d)
-
-    def _fraction(self, e: Any) -> tuple[Any, dict]:
-        R = self.ring
-        if e.is_Rational:
-            return R(QQ.convert(e)), {}
-        if e in self.gen_of:
-            return self.gen_of[e], {}
-        if e.is_Add:
-            parts = [self._fraction(a) for a in e.args]
-            lcm: dict = {}
-            for _, dens in parts:
-                for key, (poly, k) in dens.items():
-                    if k > lcm.get(key, (poly, 0))[1]:
-                        lcm[key] = (poly, k)
-            n = R.zero
-            for num, dens in parts:
-                for key, (poly, k) in lcm.items():
-                    missing = k - dens.get(key, (poly, 0))[1]
-                    if missing:
-                        num = num * poly**missing
-                n += num
-            return n, lcm
-        if e.is_Mul:
-            n = R.one
-            out: dict = {}
-            for a in e.args:
-                num, dens = self._fraction(a)
-                n *= num
-                for key, (poly, k) in dens.items():
-                    out[key] = (poly, out.get(key, (poly, 0))[1] + k)
-            return n, out
-        if e.is_Pow and e.exp.is_Integer:
-            num, dens = self._fraction(e.base)
-            k = int(e.exp)
-            if k >= 0:
-                return num**k, {key: (poly, m * k) for key, (poly, m) in dens.items()}
-            n = R.one
-            for poly, m in dens.values():
-                n *= poly ** (m * -k)
-            if num == 0:
-                raise CertificateError(f"division by {e.base}, which is identically 0")
-            if num.is_ground:
-                return n.quo_ground(num.LC ** -k), {}
-            return n, {frozenset(num.items()): (num, -k)}
-        if e.is_Pow and e.exp.is_Rational:
-            root = self.gen_of.get(sympy.Pow(e.base, sympy.Rational(1, e.exp.q)))
-            if root is not None:
-                p = int(e.exp.p)
-                return (root**p, {}) if p > 0 else (R.one, {frozenset(root.items()): (root, -p)})
-        raise CertificateError(f"{e} is not in the algebra of these expressions")
-
-    def difference_numerator(self, a: Any, b: Any) -> PolyElement:
-        """The numerator of a − b from the fractions of a and b (not from sympy's a − b)."""
-        fa, fb = self.fraction(a), self.fraction(b)
-        return fa.numer * fb.denom - fb.numer * fa.denom
-
-    def polynomial(self, e: Any) -> PolyElement:
-        """``e`` as a polynomial; CertificateError if it has a non-constant denominator."""
-        f = self.fraction(e)
-        if not f.denom.is_ground:
-            raise CertificateError(f"{e} is not a polynomial in its atoms")
-        return f.numer.quo_ground(f.denom.LC)
-
-    def relation(self, r: Relation, constraints: Sequence[sympy.Expr]) -> PolyElement:
-        if r.kind == "constraint":
-            if not (isinstance(r.arg, int) and 0 <= r.arg < len(constraints)):
-                raise CertificateError(f"no constraint number {r.arg}")
-            return self.polynomial(constraints[r.arg])
-        if r.kind == "pythagoras":
-            return self.polynomial(sympy.sin(r.arg) ** 2 + sympy.cos(r.arg) ** 2 - 1)
-        if r.kind == "root":
-            # only for a polynomial b: then some y solves y^q = b at every point, so the relation
-            # says nothing about the other variables (with b = 1/x, x = 0 would admit no y)
-            b = self.fraction(r.arg.base)
-            if not b.denom.is_ground:
-                raise CertificateError(f"root relation for {r.arg}: its base is not a polynomial")
-            return self.fraction(r.arg).numer ** _root_index(r.arg) - b.numer.quo_ground(b.denom.LC)
-        raise CertificateError(f"unknown relation {r.kind!r}")
-
-    def to_expr(self, p: PolyElement) -> sympy.Expr:
-        """A ring element as a sympy expression in the symbols and the atoms' stand-ins."""
-        return p.as_expr()
-
-    def to_atoms(self, p: PolyElement) -> sympy.Expr:
-        """A ring element as a sympy expression in the atoms themselves (sympy may then simplify it)."""
-        return p.as_expr().xreplace(self.back)
+def _mono_mul(m1: frozenset, m2: frozenset) -> tuple[Fraction, frozenset]:
+    d = dict(m1)
+    for a, e in m2:
+        d[a] = d.get(a, 0) + e
+    c = Fraction(1)
+    for a in list(d):
+        if a.kind == "root" and a.head[1] == 1:  # a = p^(1/q), p prime: p^(e/q) with e < q
+            p, q = a.head[0], a.head[2]
+            if d[a] >= q:
+                c *= Fraction(p) ** (d[a] // q)
+                d[a] %= q
+        if d[a] == 0:
+            del d[a]
+    return c, frozenset(d.items())
 
 
-def _root_index(a: Any) -> int:
-    """q for an atom ``b**(1/q)`` (q ≥ 2), else CertificateError."""
-    if a.is_Pow and a.exp.is_Rational and a.exp.p == 1 and a.exp.q >= 2:
-        return int(a.exp.q)
-    raise CertificateError(f"{a} is not a root b**(1/q)")
-
-
-def _relation_exprs(r: Relation, constraints: Sequence[Any]) -> list:
-    if r.kind == "constraint" and isinstance(r.arg, int) and 0 <= r.arg < len(constraints):
-        return [constraints[r.arg]]
-    if r.kind == "pythagoras":
-        return [sympy.sin(r.arg), sympy.cos(r.arg)]
-    if r.kind == "root":
-        _root_index(r.arg)
-        return [r.arg, r.arg.base]
-    raise CertificateError(f"unknown relation {r!r}")
-
-
-def _ideal_algebra(exprs: Iterable[Any], cofactors: Sequence[tuple[Relation, Any]], constraints: Sequence[Any],
-                   stand_in: dict, what: str) -> Algebra:
-    exprs = list(exprs)
-    for r, c in cofactors:
-        if not isinstance(r, Relation):
-            raise CertificateError(f"{what}: {r!r} is not a Relation")
-        exprs += [c, *_relation_exprs(r, constraints)]
-    return Algebra(exprs, stand_in=dict(stand_in))
-
-
-def _combination(A: Algebra, cofactors: Sequence[tuple[Relation, Any]], constraints: Sequence[Any]) -> PolyElement:
-    """Σ c·r in the ring of A, for polynomial cofactors c."""
-    total = A.ring.zero
-    for r, c in cofactors:
-        total += A.polynomial(c) * A.relation(r, constraints)
-    return total
-
-
-def _in_ideal(target: Any, cofactors: Sequence[tuple[Relation, Any]], constraints: Sequence[Any], what: str,
-              stand_in: dict) -> None:
-    """The numerator of ``target`` is ``Σ c·r``, with polynomial cofactors c (in the stand-ins) and relations r.
-
-    Then ``target = 0`` wherever the assumptions hold and its denominators are nonzero.
-    """
-    A = _ideal_algebra([target], cofactors, constraints, stand_in, what)
-    if A.fraction(target).numer - _combination(A, cofactors, constraints) != 0:
-        raise CertificateError(f"{what}: the cofactors do not combine to it")
-
-
-def _proportional(p: PolyElement, q: PolyElement) -> bool:
-    """p = λ q for a nonzero rational λ (ring elements)."""
-    if p == 0 or q == 0:
-        return p == q
-    return p * q.LC == q * p.LC
-
-
-def _check_dismissal(c: Condition, cert: Certificate, stand_in: dict, printed: set) -> None:
-    """A denominator that need not be printed: positive, a nonzero constant, or nonzero with a printed one."""
-    d, why = c.expr, c.dismissal
-    assert why is not None
-    if why == ("positive",):
-        if not is_declared_positive(d):
-            raise CertificateError(f"{d} is not positive by its form and declared assumptions")
-        return
-    if why[0] == "equals":  # ('equals', P, N, M, cofactors): d = N/M, N − P·M = Σ c·r, P ≠ 0 by its form
-        _, value, n_s, m_s, cofactors = why
-        if not ((sympy.sympify(value).is_Rational and value != 0) or is_declared_positive(value)):
-            raise CertificateError(f"dismissal of {d}: {value} is neither a nonzero rational nor positive")
-        A = _ideal_algebra([d, n_s, m_s, value], cofactors, cert.constraints, stand_in, f"dismissal of {d}")
-        f, N, M = A.fraction(d), A.polynomial(n_s), A.polynomial(m_s)
-        if not (_proportional(N, f.numer) and N * f.denom == M * f.numer):
-            raise CertificateError(f"dismissal of {d}: {n_s}/{m_s} is not its fraction")
-        if N - A.polynomial(value) * M != _combination(A, cofactors, cert.constraints):
-            raise CertificateError(f"dismissal of {d}: the cofactors do not show {d} = {value}")
-        return
-    if why[0] == "same-as":  # ('same-as', e, λ, N, Nₑ, cofactors): N − λ·Nₑ = Σ c·r, e printed
-        _, other, lam, n_s, n_o, cofactors = why
-        if other not in printed or not (sympy.sympify(lam).is_Rational and lam != 0):
-            raise CertificateError(f"dismissal of {d}: {other} is not a printed condition, or λ = {lam}")
-        A = _ideal_algebra([d, other, n_s, n_o], cofactors, cert.constraints, stand_in, f"dismissal of {d}")
-        N, No = A.polynomial(n_s), A.polynomial(n_o)
-        if not (_proportional(N, A.fraction(d).numer) and _proportional(No, A.fraction(other).numer)):
-            raise CertificateError(f"dismissal of {d}: the stated numerators are not those of {d}, {other}")
-        if N - A.ring.domain.convert(lam) * No != _combination(A, cofactors, cert.constraints):
-            raise CertificateError(f"dismissal of {d}: the cofactors do not relate it to {other}")
-        return
-    if why[0] == "range":  # ('range', k): d is θ, |θ|, sin θ or |sin θ| and range k keeps it away from 0
-        k = why[1]
-        if not (isinstance(k, int) and 0 <= k < len(cert.ranges)):
-            raise CertificateError(f"dismissal of {d}: no AngleRange number {k}")
-        rng = cert.ranges[k]
-        th, inner = rng.symbol, d.args[0] if isinstance(d, sympy.Abs) else d
-        if inner == th and (_strictly_within(rng, 0, sympy.oo) or _strictly_within(rng, -sympy.oo, 0)):
-            return
-        if inner == sympy.sin(th) and (_strictly_within(rng, 0, sympy.pi) or _strictly_within(rng, -sympy.pi, 0)):
-            return
-        raise CertificateError(f"dismissal of {d}: {rng.label} does not keep it away from 0")
-    raise CertificateError(f"unknown dismissal {why!r}")
-
-
-def _strictly_within(rng: Any, lo: Any, hi: Any) -> bool:
-    """The range lies in the open interval (lo, hi) (±oo: no bound)."""
-    if lo != -sympy.oo:
-        s = sign_of_number(rng.lo - lo)
-        if s is None or s < 0 or (s == 0 and not rng.open_lo):
-            return False
-    if hi != sympy.oo:
-        s = sign_of_number(hi - rng.hi)
-        if s is None or s < 0 or (s == 0 and not rng.open_hi):
-            return False
-    return True
-
-
-# --------------------------------------------------------------------------
-# exact numbers: signs by interval arithmetic
-# --------------------------------------------------------------------------
-
-
-def _interval(e: Any) -> Any:
-    iv = mpmath.iv
-    if e.is_Integer:
-        return iv.mpf(int(e))
-    if e.is_Rational:
-        return iv.mpf(int(e.p)) / iv.mpf(int(e.q))
-    if e is sympy.pi:
-        return iv.pi
-    if e is sympy.E:
-        return iv.e
-    if e.is_Add:
-        out = iv.mpf(0)
-        for a in e.args:
-            out += _interval(a)
-        return out
-    if e.is_Mul:
-        out = iv.mpf(1)
-        for a in e.args:
-            out *= _interval(a)
-        return out
-    if e.is_Pow:
-        b = _interval(e.base)
-        if e.exp.is_Integer:
-            return b ** int(e.exp)
-        if e.exp == sympy.S.Half and b.a >= 0:
-            return iv.sqrt(b)
-        if e.exp == -sympy.S.Half and b.a > 0:
-            return 1 / iv.sqrt(b)
-        if e.exp.is_Rational and b.a > 0:
-            return iv.exp(iv.log(b) * _interval(e.exp))
-        raise ValueError
-    fns = {sympy.sin: iv.sin, sympy.cos: iv.cos, sympy.exp: iv.exp}
-    if e.func in fns:
-        return fns[e.func](_interval(e.args[0]))
-    if e.func is sympy.log:
-        a = _interval(e.args[0])
-        if a.a > 0:
-            return iv.log(a)
-    if e.func is sympy.atan2:
-        return iv.atan2(_interval(e.args[0]), _interval(e.args[1]))
-    if e.func is sympy.Abs:
-        a = _interval(e.args[0])
-        return iv.mpf([max(0, a.a, -a.b), max(abs(a.a), abs(a.b))]) if not (a.a <= 0 <= a.b) else \
-            iv.mpf([0, max(abs(a.a), abs(a.b))])
-    raise ValueError
-
-
-def sign_of_number(e: Any) -> int | None:
-    """−1, 0 or 1 for an exact real number ``e``; None if it cannot be decided.
-
-    0 only when ``expand(e)`` is literally 0; otherwise the sign of an interval
-    enclosure (outward rounding) that excludes 0, at up to 400 bits.
-
-    >>> sign_of_number(sympy.pi - sympy.Rational(22, 7)), sign_of_number(sympy.sqrt(2) ** 2 - 2)
-    (-1, 0)
-    """
-    e = sympy.sympify(e)
-    if e.free_symbols or e.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo, sympy.I):
-        return None
-    if sympy.expand(e) == 0:
-        return 0
-    saved = mpmath.iv.prec
-    try:
-        for bits in (60, 150, 400):
-            mpmath.iv.prec = bits
-            try:
-                v = _interval(e)
-            except (ValueError, ZeroDivisionError, TypeError):
-                return None
-            if v.a > 0:
-                return 1
-            if v.b < 0:
-                return -1
-    finally:
-        mpmath.iv.prec = saved
-    return None
-
-
-def is_declared_positive(e: Any) -> bool:
-    """``e > 0`` by the form of ``e`` and the declared assumptions of its symbols alone.
-
-    Positive rationals, π, e; symbols and function values declared positive;
-    sums and products of positive terms; ``b**n`` with b positive, or n even and
-    b a symbol declared real and nonzero; ``exp(real)``.
-
-    >>> r = sympy.Symbol('r', positive=True)
-    >>> is_declared_positive(r**2 + 1), is_declared_positive(sympy.Symbol('x', real=True) ** 2)
-    (True, False)
-    """
-    e = sympy.sympify(e)
-    if e.is_Rational:
-        return bool(e > 0)
-    if e is sympy.pi or e is sympy.E:
-        return True
-    if e.is_Symbol or isinstance(e, AppliedUndef):
-        return e.is_positive is True
-    if e.is_Add or e.is_Mul:
-        return all(is_declared_positive(a) for a in e.args)
-    if e.is_Pow:
-        if is_declared_positive(e.base) and e.exp.is_real:
-            return True
-        return bool(e.exp.is_Integer and e.exp % 2 == 0 and e.base.is_Symbol and e.base.is_extended_real
-                    and e.base.is_nonzero)
-    if e.func is sympy.exp:
-        return is_real_by_form(e.args[0])
-    return False
-
-
-def is_real_by_form(e: Any) -> bool:
-    """``e`` is real by its form: real symbols, rationals, π, and +, ×, integer powers, sin, cos,
-    exp, atan2 of real expressions, |·| of anything, √ of an expression nonnegative by form."""
-    e = sympy.sympify(e)
-    if e.is_Rational or e is sympy.pi or e is sympy.E:
-        return True
-    if e.is_Symbol or isinstance(e, AppliedUndef):
-        return e.is_real is True
-    if e.is_Add or e.is_Mul:
-        return all(is_real_by_form(a) for a in e.args)
-    if e.is_Pow:
-        if e.exp.is_Integer:
-            return is_real_by_form(e.base)
-        return bool(e.exp.is_Rational and e.exp > 0 and is_nonnegative_by_form(e.base))
-    if e.func in (sympy.sin, sympy.cos, sympy.exp, sympy.atan2):
-        return all(is_real_by_form(a) for a in e.args)
-    return e.func is sympy.Abs
-
-
-def is_nonnegative_by_form(e: Any) -> bool:
-    """``e ≥ 0`` by its form: nonnegative rationals, π, symbols declared nonnegative, |·|, even powers
-    and √ of real expressions, sums and products of nonnegative terms, exp of a real, and
-    atan2(Y, X) with Y nonnegative (its value then lies in [0, π]).
-
-    >>> x = sympy.Symbol('x', real=True)
-    >>> is_nonnegative_by_form(sympy.atan2(sympy.sqrt(x**2 + 1), x)), is_nonnegative_by_form(x)
-    (True, False)
-    """
-    e = sympy.sympify(e)
-    if e.is_Rational:
-        return bool(e >= 0)
-    if e is sympy.pi or e is sympy.E:
-        return True
-    if e.is_Symbol or isinstance(e, AppliedUndef):
-        return e.is_nonnegative is True
-    if e.is_Add or e.is_Mul:
-        return all(is_nonnegative_by_form(a) for a in e.args)
-    if e.is_Pow:
-        if e.exp.is_Integer and e.exp % 2 == 0:
-            return is_real_by_form(e.base)
-        if e.exp.is_Rational:
-            return is_nonnegative_by_form(e.base)
-        return False
-    if e.func is sympy.Abs:
-        return True
-    if e.func is sympy.exp:
-        return is_real_by_form(e.args[0])
-    if e.func is sympy.atan2:
-        return is_nonnegative_by_form(e.args[0]) and is_real_by_form(e.args[1])
-    return False
-
-
-# --------------------------------------------------------------------------
-# the rules
-# --------------------------------------------------------------------------
-
-
-def denominators(e: sympy.Basic) -> set:
-    """The bases of the powers in ``e`` whose exponent is not known to be ≥ 0 (each must be nonzero
-    for ``e`` to be defined), outside opaque nodes.
-
-    >>> x, y, a = sympy.symbols('x y a', real=True)
-    >>> sorted(denominators(1 / (x - y) + 1 / sympy.sqrt(x) + y**a), key=str)
-    [x, x - y, y]
-    """
-    masked, back = mask_opaque(sympy.sympify(e))
-    out = set()
-    for p in sympy.preorder_traversal(masked):
-        if p.is_Pow and p.exp.is_nonnegative is not True:
-            out.add(p.base.xreplace(back))
+def _padd(p: dict, q: dict, s: Fraction = Fraction(1)) -> dict:
+    out = dict(p)
+    for m, c in q.items():
+        v = out.get(m, 0) + s * c
+        if v:
+            out[m] = v
+        else:
+            out.pop(m, None)
     return out
 
 
-def _within(rng: Any, lo: Any, hi: Any, *, open_lo: bool = False) -> bool:
-    """The range's interval lies in [lo, hi] (in (lo, hi] if ``open_lo``); ±oo bounds are no bound."""
-    if lo != -sympy.oo:
-        s_lo = sign_of_number(rng.lo - lo)
-        if s_lo is None or s_lo < 0 or (open_lo and s_lo == 0 and not rng.open_lo):
-            return False
-    if hi != sympy.oo:
-        s_hi = sign_of_number(hi - rng.hi)
-        if s_hi is None or s_hi < 0:
-            return False
-    return True
-
-
-def _check_rewrite(rw: Rewrite, cert: Certificate, stand_in: dict) -> None:
-    old, new, rule = rw.old, rw.new, rw.rule
-    if rule == "ideal":
-        A = _ideal_algebra([old, new], rw.data, cert.constraints, stand_in, f"rewrite {old} → {new}")
-        if A.difference_numerator(old, new) != _combination(A, rw.data, cert.constraints):
-            raise CertificateError(f"rewrite {old} → {new}: the cofactors do not combine to it")
-        return
-    if rule in ("sin-add", "cos-add"):
-        (a,) = rw.data
-        f = sympy.sin if rule == "sin-add" else sympy.cos
-        if old.func is not f:
-            raise CertificateError(f"{rule}: {old} is not a {f.__name__}")
-        x = old.args[0]
-        b = x - a
-        expect = (sympy.sin(a) * sympy.cos(b) + sympy.cos(a) * sympy.sin(b) if f is sympy.sin
-                  else sympy.cos(a) * sympy.cos(b) - sympy.sin(a) * sympy.sin(b))
-        if new != expect:
-            raise CertificateError(f"{rule}: {old} → {new} is not the addition law with A = {a}")
-        return
-    if rule == "abs-nonneg":
-        if not (isinstance(old, sympy.Abs) and new == old.args[0] and is_nonnegative_by_form(new)):
-            raise CertificateError(f"abs-nonneg: {old} → {new}, but {new} is not nonnegative by its form")
-        return
-    k = rw.data[0] if rw.data else None
-    if not (isinstance(k, int) and 0 <= k < len(cert.ranges)):
-        raise CertificateError(f"{rule}: no AngleRange number {k}")
-    rng = cert.ranges[k]
-    th = rng.symbol
-    if rule == "abs":
-        if old != sympy.Abs(th):
-            raise CertificateError(f"abs: {old} is not |{th}|")
-        if new == th and _within(rng, 0, sympy.oo):
-            return
-        if new == -th and _within(rng, -sympy.oo, 0):
-            return
-        raise CertificateError(f"abs: {old} → {new} is not licensed by {rng.label}")
-    if rule == "abs-sin":
-        if old != sympy.Abs(sympy.sin(th)) or new != sympy.sin(th) or not _within(rng, 0, sympy.pi):
-            raise CertificateError(f"abs-sin: {old} → {new} is not licensed by {rng.label}")
-        return
-    if rule == "atan2":
-        if not (isinstance(old, sympy.atan2) and new == th and _within(rng, -sympy.pi, sympy.pi, open_lo=True)):
-            raise CertificateError(f"atan2: {old} → {new} is not licensed by {rng.label}")
-        y, x = old.args
-        kk = rw.data[1] if len(rw.data) == 2 else None
-        if kk is None or not is_declared_positive(kk):
-            raise CertificateError(f"atan2: the factor {kk} is not shown positive")
-        if sympy.expand(y - kk * sympy.sin(th)) != 0 or sympy.expand(x - kk * sympy.cos(th)) != 0:
-            raise CertificateError(f"atan2: {old} is not atan2({kk} sin {th}, {kk} cos {th})")
-        return
-    raise CertificateError(f"unknown rule {rule!r}")
-
-
-def _opaque(a: Any) -> bool:
-    """A variable the point may give any value: a symbol, f(…) for undefined f, or a derivative
-    of f(x, y, …) (distinct symbols) with respect to some of its arguments."""
-    if a.is_Symbol or isinstance(a, AppliedUndef):
-        return True
-    if isinstance(a, sympy.Derivative) and isinstance(a.expr, AppliedUndef):
-        args = a.expr.args
-        return (all(x.is_Symbol for x in args) and len(set(args)) == len(args)
-                and all(v in args for v, _ in a.variable_count))
-    return False
-
-
-#: Facts of sympy's assumption system decided for a value by its sign (interval arithmetic).
-_SIGN_FACTS = {
-    "positive": lambda s: s == 1, "negative": lambda s: s == -1, "nonnegative": lambda s: s in (0, 1),
-    "nonpositive": lambda s: s in (0, -1), "nonzero": lambda s: s in (1, -1), "zero": lambda s: s == 0,
-}
-_SIGN_FACTS.update({f"extended_{k}": v for k, v in list(_SIGN_FACTS.items()) if k != "zero"})
-#: Facts every real number has (or lacks) whatever it is.
-_REAL_FACTS = {"real": True, "complex": True, "finite": True, "extended_real": True, "hermitian": True,
-               "infinite": False, "commutative": True}
-
-
-def _check_point(cert: Certificate, kept: Sequence[Condition]) -> None:
-    try:
-        _check_point_values(cert, kept)
-    except CertificateError:
-        raise
-    except (ValueError, TypeError, ZeroDivisionError, AttributeError) as exc:
-        raise CertificateError(f"the point cannot be evaluated: {exc}") from exc
-
-
-def _check_point_values(cert: Certificate, kept: Sequence[Condition]) -> None:
-    from sympy.core.assumptions import _assume_defined
-
-    point = dict(cert.point)
-    if any(not _opaque(a) for a in point):
-        raise CertificateError("the point may give values only to symbols and undefined functions f(…), f′(…)")
-    signs = {}
-    for a, v in point.items():
-        s = sign_of_number(v)
-        if v.free_symbols or s is None:
-            raise CertificateError(f"the point's value {v} of {a} is not an exact real number of known sign")
-        signs[a] = s
-    symbols = {a: v for a, v in point.items() if a.is_Symbol}
-    functions = {a: v for a, v in point.items() if not a.is_Symbol}
-
-    def at(e: Any) -> Any:
-        return sympy.sympify(e).xreplace(functions).xreplace(symbols)
-
-    # one value per function and argument: f(a) and f(b) (or f′) at equal argument values agree
-    seen: dict = {}
-    for a, v in functions.items():
-        f = a if isinstance(a, AppliedUndef) else a.expr
-        head = (f.func, () if f is a else tuple((f.args.index(x), k) for x, k in a.variable_count))
-        args = tuple(sympy.expand(at(x)) for x in f.args)
-        if any(x.free_symbols or sign_of_number(x) is None for x in args):
-            raise CertificateError(f"the point gives no value to the argument of {a}")
-        key = (head, args)
-        if key in seen and sympy.expand(seen[key] - v) != 0:
-            raise CertificateError(f"the point gives {a} two values at the same argument")
-        seen[key] = v
-    # every declared assumption of a symbol or function holds for its value
-    for a, v in point.items():
-        for fact in sorted(_assume_defined):
-            want = getattr(a, f"is_{fact}")
-            if want is None:
-                continue
-            if fact in _SIGN_FACTS:
-                have = _SIGN_FACTS[fact](signs[a])
-            elif fact in _REAL_FACTS:
-                have = _REAL_FACTS[fact]
+def _pmul(p: dict, q: dict) -> dict:
+    out: dict = {}
+    for m1, c1 in p.items():
+        for m2, c2 in q.items():
+            c, m = _mono_mul(m1, m2)
+            v = out.get(m, 0) + c * c1 * c2
+            if v:
+                out[m] = v
             else:
-                have = getattr(v, f"is_{fact}")
-            if have is not want:
-                raise CertificateError(f"the point's value {v} of {a} is not {'' if want else 'non-'}{fact}")
-    for i, g in enumerate(cert.constraints):
-        if sympy.expand(at(g)) != 0:
-            raise CertificateError(f"the point does not satisfy constraint {i}: {g} = 0")
-    for rng in cert.ranges:
-        v = at(rng.symbol)
-        s_lo, s_hi = sign_of_number(v - rng.lo), sign_of_number(rng.hi - v)
-        if s_lo is None or s_hi is None or s_lo < 0 or s_hi < 0 or (rng.open_lo and s_lo == 0) or (
-                rng.open_hi and s_hi == 0):
-            raise CertificateError(f"the point does not satisfy {rng.label}")
-    for c in kept:
-        if sign_of_number(at(c.expr)) in (0, None):
-            raise CertificateError(f"the point does not show {c.expr} ≠ 0")
+                out.pop(m, None)
+    return out
 
 
-def _forbidden(e: Any) -> str | None:
-    """Why ``e`` cannot appear in a certificate, or None: Floats, infinities, nan, AccumBounds,
-    non-commutative symbols, matrix expressions, symbols that may be infinite."""
-    if not isinstance(e, sympy.Basic):
-        return f"{e!r} is not a sympy expression"
-    if e.has(sympy.Float):
-        return f"a Float in {e}: proofs are exact"
-    if e.has(sympy.oo, -sympy.oo, sympy.zoo, sympy.nan) or e.atoms(sympy.AccumBounds):
-        return f"{e} is not finite (oo, zoo, nan or AccumBounds; a division by 0?)"
-    if isinstance(e, sympy.MatrixBase) or e.atoms(sympy.MatrixExpr) or isinstance(e, sympy.MatrixExpr):
-        return f"{e} is a matrix expression: prove its components"
-    if any(a.is_commutative is False for a in e.atoms()) or any(
-            f.is_commutative is False for f in e.atoms(sympy.Function)):
-        return f"{e} is not commutative: quaternions are proven by their components"
-    if any(s.is_finite is False or s.is_infinite for s in e.free_symbols):
-        return f"{e} has a symbol that may be infinite"
+def _ppow(p: dict, n: int) -> dict:
+    out: dict = {frozenset(): Fraction(1)}
+    for _ in range(n):
+        out = _pmul(out, p)
+    return out
+
+
+def _mono_label(m: frozenset) -> str:
+    return "·".join(sorted(f"{a.label}^{e}" for a, e in m))
+
+
+def _poly_label(p: Any) -> str:
+    return " + ".join(sorted(f"{c}*{_mono_label(m)}" for m, c in dict(p).items())) or "0"
+
+
+def _key_label(k: tuple) -> str:
+    n, d = k
+    return _poly_label(n) if d == _ONE_KEY else f"({_poly_label(n)})/({_poly_label(d)})"
+
+
+_ONE_KEY: frozenset = frozenset({(frozenset(), Fraction(1))})
+
+
+def _pfrac(t: Any, memo: dict) -> tuple[dict, dict]:
+    """(numerator, denominator) pure polynomials of a term."""
+    if t in memo:
+        return memo[t]
+    if isinstance(t, Atom):
+        r: tuple[dict, dict] = ({frozenset({(t, 1)}): Fraction(1)}, {frozenset(): Fraction(1)})
+    elif t[0] == "q":
+        r = ({frozenset(): t[1]} if t[1] else {}, {frozenset(): Fraction(1)})
+    elif t[0] == "+":
+        n: dict = {}
+        d: dict = {frozenset(): Fraction(1)}
+        for a in t[1]:
+            an, ad = _pfrac(a, memo)
+            n, d = (_padd(n, an), d) if ad == d else (_padd(_pmul(n, ad), _pmul(an, d)), _pmul(d, ad))
+        r = (n, d)
+    elif t[0] == "*":
+        n, d = {frozenset(): Fraction(1)}, {frozenset(): Fraction(1)}
+        for a in t[1]:
+            an, ad = _pfrac(a, memo)
+            n, d = _pmul(n, an), _pmul(d, ad)
+        r = (n, d)
+    else:
+        bn, bd = _pfrac(t[1], memo)
+        r = (_ppow(bn, t[2]), _ppow(bd, t[2])) if t[2] >= 0 else (_ppow(bd, -t[2]), _ppow(bn, -t[2]))
+        if not r[1]:
+            raise CertificateError(f"division by {_text(t[1])}, which is identically 0")
+    memo[t] = r
+    return r
+
+
+def key(t: Any) -> tuple:
+    """The canonical key of a term: (numerator, denominator) with the denominator's first term 1."""
+    n, d = _pfrac(t, {})
+    if not d:
+        raise CertificateError("division by 0")
+    if not n:
+        return (frozenset(), _ONE_KEY)
+    lead = min(d, key=_mono_label)
+    c = d[lead]
+    return (frozenset((m, v / c) for m, v in n.items()), frozenset((m, v / c) for m, v in d.items()))
+
+
+def _from_poly(p: Any) -> Any:
+    terms = []
+    for m, c in sorted(dict(p).items(), key=lambda mc: _mono_label(mc[0])):
+        fs = [("^", a, e) if e != 1 else a for a, e in sorted(m, key=lambda ae: ae[0].label)]
+        terms.append(("*", (("q", c), *fs)) if fs else ("q", c))
+    return terms[0] if len(terms) == 1 else ("+", tuple(terms)) if terms else ZERO
+
+
+def _from_key(k: tuple) -> Any:
+    n, d = k
+    return _from_poly(n) if d == _ONE_KEY else ("*", (_from_poly(n), ("^", _from_poly(d), -1)))
+
+
+def _is_rational_key(k: tuple) -> Fraction | None:
+    n, d = k
+    if d == _ONE_KEY and all(not m for m in dict(n)):
+        return dict(n).get(frozenset(), Fraction(0))
     return None
 
 
-def _exact(e: Any, what: str) -> Any:
-    e = sympy.sympify(e)
-    why = _forbidden(e)
-    if why:
-        raise CertificateError(f"{what}: {why}")
-    return e
+def equal_terms(a: Any, b: Any) -> bool:
+    """Exact equality of two terms (canonical keys)."""
+    return key(a) == key(b)
 
 
-def _relation(r: Any, what: str) -> Relation:
-    if type(r) is not Relation:
-        raise CertificateError(f"{what}: {r!r} is not a Relation")
-    if r.kind == "constraint" and type(r.arg) is int:
-        return Relation("constraint", r.arg)
-    if r.kind in ("pythagoras", "root"):
-        return Relation(str(r.kind), _exact(r.arg, what))
-    raise CertificateError(f"{what}: bad relation {r!r}")
+# ---- smart constructors: the kernel's only evaluation rules --------------------------------
+
+_PI = Atom("pi", "pi")
+_E = Atom("E", "E")
 
 
-def _cofactors(data: Any, what: str) -> tuple:
-    return tuple((_relation(r, what), _exact(c, what)) for r, c in tuple(data))
+def _root(base: Any, q: int) -> Any:
+    """``base^(1/q)`` (principal root); roots of positive rationals split into roots of primes."""
+    k = key(base)
+    r = _is_rational_key(k)
+    if r is not None and r >= 0:
+        if r == 0:
+            return ZERO
+        coeff, factors = Fraction(1), []
+        num, den = r.numerator, r.denominator
+        num *= den ** (q - 1)  # (n/d)^(1/q) = (n d^(q−1))^(1/q) / d
+        coeff /= den
+        for fp, fe in flint.fmpz(num).factor() if num > 1 else []:
+            p, e = int(fp), int(fe)
+            coeff *= Fraction(p) ** (e // q)
+            if e % q:
+                factors.append(("^", Atom("root", (p, 1, q)), e % q))
+        return ("*", (("q", coeff), *factors)) if factors else ("q", coeff)
+    return Atom("root", ("b", 0, q), (k,))
 
 
-def _normalized(cert: Any) -> Certificate:
-    """A copy of ``cert`` with exact types only, every field read once (no lying containers)."""
-    from .assumptions import AngleRange
-
-    if not isinstance(cert, Certificate):
-        raise CertificateError(f"not a Certificate: {type(cert).__name__}")
-    constraints = tuple(_exact(g, "a constraint") for g in tuple(cert.constraints))
-    ranges = []
-    for r in tuple(cert.ranges):
-        if not isinstance(r, AngleRange):
-            raise CertificateError(f"not an AngleRange: {r!r}")
-        ranges.append(AngleRange(_exact(r.symbol, "a range"), _exact(r.lo, "a range"), _exact(r.hi, "a range"),
-                                 open_lo=bool(r.open_lo), open_hi=bool(r.open_hi)))
-    components = []
-    for comp in tuple(cert.components):
-        if type(comp) is not ComponentCertificate:
-            raise CertificateError(f"not a ComponentCertificate: {comp!r}")
-        rewrites = []
-        for rw in tuple(comp.rewrites):
-            if type(rw) is not Rewrite:
-                raise CertificateError(f"not a Rewrite: {rw!r}")
-            rule = str(rw.rule)
-            data = tuple(rw.data)
-            if rule == "ideal":
-                data = _cofactors(data, "an ideal rewrite")
-            elif rule in ("sin-add", "cos-add"):
-                data = tuple(_exact(a, rule) for a in data)
-            elif data:
-                data = (data[0] if type(data[0]) is int else None,) + tuple(_exact(a, rule) for a in data[1:])
-            rewrites.append(Rewrite(rule, _exact(rw.old, "a rewrite"), _exact(rw.new, "a rewrite"), data))
-        components.append(ComponentCertificate(
-            _exact(comp.claim, "the claim"), tuple(rewrites), _exact(comp.result, "a result"),
-            _exact(comp.numerator, "a numerator"), _cofactors(comp.cofactors, "the cofactors")))
-    conditions = []
-    for c in tuple(cert.conditions):
-        if type(c) is not Condition:
-            raise CertificateError(f"not a Condition: {c!r}")
-        why = None if c.dismissal is None else tuple(c.dismissal)
-        if why is not None and why[0] in ("equals", "same-as"):
-            why = (why[0], *(_exact(x, "a dismissal") for x in why[1:-1]), _cofactors(why[-1], "a dismissal"))
-        elif why is not None and why[0] == "range":
-            why = ("range", why[1] if len(why) == 2 and type(why[1]) is int else None)
-        elif why is not None:
-            why = tuple(str(x) for x in why)
-        conditions.append(Condition(_exact(c.expr, "a condition"), why))
-    point = tuple((_exact(a, "the point"), _exact(v, "the point")) for a, v in tuple(cert.point))
-    atoms = tuple((s, _exact(a, "the atom table")) for s, a in tuple(cert.atoms))
-    return Certificate(constraints, tuple(ranges), tuple(components), tuple(conditions), point, atoms)
+def _trig(name: str, arg: Any) -> Any:
+    k = key(arg)
+    n, d = k
+    if d != _ONE_KEY:
+        return Atom("fn", name, (k,))
+    pi_mono = frozenset({(_PI, 1)})
+    c = dict(n).get(pi_mono, Fraction(0))
+    rest = {m: v for m, v in dict(n).items() if m != pi_mono}
+    m = int((2 * c) // 1)
+    c2 = c - Fraction(m, 2)
+    if m and (rest or c2):  # shift laws: f(Y + mπ/2)
+        y = ("+", (_from_poly(rest), ("*", (("q", c2), _PI))))
+        s, fn = {0: (1, name), 1: (1 if name == "sin" else -1, "cos" if name == "sin" else "sin"),
+                 2: (-1, name), 3: (-1 if name == "sin" else 1, "cos" if name == "sin" else "sin")}[m % 4]
+        return ("*", (("q", Fraction(s)), _trig(fn, y)))
+    if not rest:
+        twelfths = 12 * c
+        if twelfths.denominator == 1:
+            j = int(twelfths) % 24  # f(jπ/12)
+            s = _sin_twelfths(j if name == "sin" else (6 - j) % 24)
+            return s
+        if m:
+            return _trig(name, ("*", (("q", c2), _PI)))
+    lead = min(rest, key=_mono_label) if rest else None
+    if lead is not None and not c and rest[lead] < 0:  # parity
+        neg = _from_poly({mm: -v for mm, v in rest.items()})
+        return ("*", (("q", Fraction(-1)), _trig(name, neg))) if name == "sin" else _trig(name, neg)
+    return Atom("fn", name, (k,))
 
 
-def _stand_ins(cert: Certificate) -> dict:
-    """The atom table: distinct fresh symbols (Dummy) for atoms that are not symbols."""
-    table: dict = {}
-    for s, a in cert.atoms:
-        genuine: set = set()
-        _collect_atoms(a, genuine)
-        if (type(s) is not sympy.Dummy or s.assumptions0 != {"commutative": True} or a.is_Symbol
-                or genuine != {a} or s in table.values() or a in table):
-            raise CertificateError(f"bad atom table entry {s} = {a}")
-        table[a] = s
-    # stand-ins belong in numerators and cofactors only: everything read "by its form" or
-    # evaluated at the point must be free of them
-    used: set = set()
-    public = list(cert.constraints) + [r.symbol for r in cert.ranges]
-    for comp in cert.components:
-        public += [comp.claim, comp.result] + [x for rw in comp.rewrites for x in (rw.old, rw.new)]
-        public += [a for rw in comp.rewrites if rw.rule not in ("ideal",) for a in rw.data[1:]]
-    for c in cert.conditions:
-        public.append(c.expr)
-        if c.dismissal is not None and c.dismissal[0] in ("equals", "same-as"):
-            public.append(c.dismissal[1])
-    public += [x for pair in cert.point for x in pair]
-    for e in public:
-        used |= sympy.sympify(e).free_symbols
-    if used & set(table.values()):
-        raise CertificateError("a stand-in symbol of the atom table occurs outside numerators and cofactors")
-    return table
+def _sin_twelfths(j: int) -> Any:
+    """sin(jπ/12) in radicals (√2, √3)."""
+    if j >= 12:
+        return ("*", (("q", Fraction(-1)), _sin_twelfths(j - 12)))
+    if j > 6:
+        return _sin_twelfths(12 - j)
+    r2, r3 = Atom("root", (2, 1, 2)), Atom("root", (3, 1, 2))
+    q = lambda a, b: ("q", Fraction(a, b))  # noqa: E731
+    return [ZERO, ("+", (("*", (q(1, 4), r2, r3)), ("*", (q(-1, 4), r2)))), q(1, 2), ("*", (q(1, 2), r2)),
+            ("*", (q(1, 2), r3)), ("+", (("*", (q(1, 4), r2, r3)), ("*", (q(1, 4), r2)))), ONE][j]
+
+
+def _abs(arg: Any) -> Any:
+    k = key(arg)
+    r = _is_rational_key(k)
+    if r is not None:
+        return ("q", abs(r))
+    n, d = k
+    if d == _ONE_KEY:
+        lead = min(dict(n), key=_mono_label)
+        c = dict(n)[lead]
+        if c != 1:
+            return ("*", (("q", abs(c)), Atom("fn", "Abs", (key(_from_poly({m: v / c for m, v in dict(n).items()})),))))
+    return Atom("fn", "Abs", (k,))
+
+
+#: Exact values of inverse functions at rationals, as multiples of π.
+_INVERSE_VALUES = {("atan", Fraction(0)): Fraction(0), ("atan", Fraction(1)): Fraction(1, 4),
+                   ("atan", Fraction(-1)): Fraction(-1, 4), ("asin", Fraction(0)): Fraction(0),
+                   ("asin", Fraction(1)): Fraction(1, 2), ("asin", Fraction(-1)): Fraction(-1, 2),
+                   ("asin", Fraction(1, 2)): Fraction(1, 6), ("asin", Fraction(-1, 2)): Fraction(-1, 6),
+                   ("acos", Fraction(1)): Fraction(0), ("acos", Fraction(0)): Fraction(1, 2),
+                   ("acos", Fraction(-1)): Fraction(1), ("acos", Fraction(1, 2)): Fraction(1, 3),
+                   ("acos", Fraction(-1, 2)): Fraction(2, 3)}
+
+
+def function(name: str, args: Sequence[Any]) -> Any:
+    """The term ``name(*args)`` after the kernel's exact rules (see the module docstring)."""
+    if name in ("sin", "cos") and len(args) == 1:
+        return _trig(name, args[0])
+    if name == "Abs" and len(args) == 1:
+        return _abs(args[0])
+    if name in ("atan", "asin", "acos") and len(args) == 1:
+        r = _is_rational_key(key(args[0]))
+        if r is not None and (name, r) in _INVERSE_VALUES:
+            return ("*", (("q", _INVERSE_VALUES[name, r]), _PI))
+    if name == "atan2" and len(args) == 2:
+        y, x = (_is_rational_key(key(a)) for a in args)
+        if y is not None and x is not None and (x, y) != (0, 0):
+            if x > 0:
+                return function("atan", [("q", y / x)])
+            if x == 0:
+                return ("*", (("q", Fraction(1 if y > 0 else -1, 2)), _PI))
+            return ("+", (function("atan", [("q", y / x)]), ("*", (("q", Fraction(1 if y >= 0 else -1)), _PI))))
+    if name in ("exp", "log") and len(args) == 1:
+        r = _is_rational_key(key(args[0]))
+        if (name, r) in (("exp", 0), ("log", 1)):
+            return ONE if name == "exp" else ZERO
+    return Atom("fn", name, tuple(key(a) for a in args))
+
+
+# ---- reading sympy trees (no construction, no evaluation) --------------------------------
+
+_FUNCTIONS = {f: f.__name__ for f in (
+    sympy.sin, sympy.cos, sympy.tan, sympy.cot, sympy.sec, sympy.csc, sympy.asin, sympy.acos, sympy.atan,
+    sympy.acot, sympy.atan2, sympy.sinh, sympy.cosh, sympy.tanh, sympy.exp, sympy.log, sympy.Abs, sympy.sign,
+    sympy.re, sympy.im, sympy.conjugate, sympy.arg, sympy.floor, sympy.ceiling, sympy.Min, sympy.Max)}
+#: Declared symbol assumptions the kernel understands (the verdict prints them).
+UNDERSTOOD = ("real", "positive", "negative", "nonnegative", "nonpositive", "nonzero", "integer", "even", "odd",
+              "rational", "finite", "complex", "commutative")
+_FUNCTION_FACTS_REFUSED = ("integer", "rational", "zero", "even", "odd", "prime", "composite", "algebraic",
+                           "transcendental", "irrational", "polar", "imaginary", "infinite", "noninteger")
+
+
+def refused_assumption(s: Any) -> str | None:
+    """Why the declared assumptions of a symbol or undefined function are refused, or None."""
+    if isinstance(s, sympy.Symbol):
+        orig = getattr(s, "_assumptions_orig", {})
+        for fact, value in sorted(orig.items()):
+            if fact not in UNDERSTOOD:
+                return f"the symbol {s} declares {fact}={value}, an assumption the kernel does not use"
+            if value is not True:
+                return f"the symbol {s} declares {fact}={value}: only assumptions set to True are understood"
+        return None
+    if isinstance(s, AppliedUndef):
+        kw = dict(getattr(s.func, "_kwargs", {}) or {})
+        for fact in _FUNCTION_FACTS_REFUSED:
+            if kw.get(fact) is True:
+                return (f"the function {s.func} declares {fact}: a point cannot give f and f′ values that "
+                        f"honour it; declare only real, positive, negative or nonzero")
+        if kw.get("commutative") is False:
+            return f"the function {s.func} is not commutative"
+        for fact in ("nonnegative", "nonpositive"):
+            if kw.get(fact) and not kw.get("positive" if fact == "nonnegative" else "negative"):
+                return (f"the function {s.func} declares {fact}: f(u) = 0 forces f′(u) = 0, which a point "
+                        f"cannot honour; declare positive or negative")
+        if any(kw.get(f"extended_{x}") for x in ("positive", "negative", "nonzero", "real", "nonnegative",
+                                                 "nonpositive")) and not kw.get("finite"):
+            return f"the function {s.func} declares an extended_* assumption (it may be infinite)"
+    return None
+
+
+def declared_facts(s: Any) -> frozenset:
+    """The understood facts of a symbol or undefined function, closed under their implications."""
+    if isinstance(s, sympy.Symbol):
+        base = {f for f, v in getattr(s, "_assumptions_orig", {}).items() if v is True}
+    else:
+        kw = dict(getattr(s.func, "_kwargs", {}) or {})
+        base = {f for f in ("real", "positive", "negative", "nonzero") if kw.get(f)}
+    out = set(base)
+    if out & {"even", "odd"}:
+        out.add("integer")
+    if "integer" in out:
+        out.add("rational")
+    if "positive" in out:
+        out |= {"nonnegative", "nonzero"}
+    if "negative" in out:
+        out |= {"nonpositive", "nonzero"}
+    if out & {"rational", "positive", "negative", "nonnegative", "nonpositive", "nonzero"}:
+        out.add("real")
+    return frozenset(out & {"real", "positive", "negative", "nonnegative", "nonpositive", "nonzero", "integer",
+                            "even", "odd", "rational"})
+
+
+def read(e: Any, alias: dict | None = None) -> Any:
+    """A sympy expression as a kernel term, reading its tree only (CertificateError if it cannot)."""
+    memo: dict = {}
+    return _read(e, alias or {}, memo)
+
+
+def _read(e: Any, alias: dict, memo: dict) -> Any:
+    if not isinstance(e, sympy.Basic):
+        if isinstance(e, int) and not isinstance(e, bool):
+            return ("q", Fraction(e))
+        raise CertificateError(f"{e!r} is not a sympy expression")
+    if e in memo:
+        return memo[e]
+    r = _read1(e, alias, memo)
+    memo[e] = r
+    return r
+
+
+def _read1(e: Any, alias: dict, memo: dict) -> Any:
+    rd = lambda x: _read(x, alias, memo)  # noqa: E731
+    if isinstance(e, sympy.Rational):
+        return ("q", Fraction(int(e.p), int(e.q)))
+    if e is sympy.S.Pi:
+        return _PI
+    if e is sympy.S.Exp1:
+        return _E
+    if e is sympy.S.ImaginaryUnit:
+        return Atom("I", "I")
+    if isinstance(e, (sympy.Float, sympy.core.numbers.Infinity, sympy.core.numbers.NegativeInfinity,
+                      sympy.core.numbers.ComplexInfinity, sympy.core.numbers.NaN)):
+        raise CertificateError(f"{e} is not an exact finite number (a Float, oo, zoo or nan)")
+    if isinstance(e, sympy.Symbol):
+        if e in alias:
+            return alias[e]
+        why = refused_assumption(e)
+        if why:
+            raise CertificateError(why)
+        return Atom("sym", e)
+    if isinstance(e, sympy.Add):
+        return ("+", tuple(rd(a) for a in e.args))
+    if isinstance(e, sympy.Mul):
+        return ("*", tuple(rd(a) for a in e.args))
+    if isinstance(e, sympy.Pow):
+        b, x = e.args
+        if isinstance(x, sympy.Integer):
+            return ("^", rd(b), int(x))
+        if isinstance(x, sympy.Rational):
+            return ("^", _root(rd(b), int(x.q)), int(x.p))
+        return Atom("fn", "Pow", (key(rd(b)), key(rd(x))))
+    if isinstance(e, AppliedUndef):
+        why = refused_assumption(e)
+        if why:
+            raise CertificateError(why)
+        return Atom("undef", e.func, tuple(key(rd(a)) for a in e.args))
+    if type(e) in _FUNCTIONS:
+        return function(_FUNCTIONS[type(e)], [rd(a) for a in e.args])
+    if isinstance(e, sympy.Derivative) and isinstance(e.expr, AppliedUndef):
+        f = e.expr
+        args = f.args
+        if all(isinstance(a, sympy.Symbol) for a in args) and len(set(args)) == len(args) and all(
+                v in args for v, _ in e.variable_count):
+            why = refused_assumption(f)
+            if why:
+                raise CertificateError(why)
+            counts: dict = {}
+            for v, n in e.variable_count:
+                counts[args.index(v)] = counts.get(args.index(v), 0) + int(n)
+            return Atom("deriv", (f.func, tuple(sorted(counts.items()))), tuple(key(rd(a)) for a in args))
+    if isinstance(e, (sympy.MatrixBase, sympy.MatrixExpr)) or not getattr(e, "is_commutative", True):
+        raise CertificateError(f"{e} is a matrix or non-commutative expression: prove its components")
+    bad = e.atoms(sympy.Float, sympy.core.numbers.Infinity, sympy.core.numbers.NaN,
+                  sympy.core.numbers.ComplexInfinity)
+    if bad:
+        raise CertificateError(f"{e} contains {sorted(map(str, bad))[0]}: not exact and finite")
+    for s in e.atoms(sympy.Symbol):
+        why = refused_assumption(s)
+        if why:
+            raise CertificateError(why)
+    return Atom("opaque", e)
+
+
+# --------------------------------------------------------------------------
+# rewriting on terms
+# --------------------------------------------------------------------------
+
+_TRANSPARENT = {"fn", "undef", "root"}
+
+
+def _atom_args(a: Atom) -> list:
+    return [_from_key(k) for k in a.args]
+
+
+def _rebuild(a: Atom, args: list) -> Any:
+    if a.kind == "fn":
+        return function(a.head, args)
+    if a.kind == "undef":
+        return Atom("undef", a.head, tuple(key(x) for x in args))
+    return _root(args[0], a.head[2])
+
+
+def substitute(t: Any, old: Any, new: Any) -> Any:
+    """Replace every occurrence of ``old`` (exact equality) in ``t`` outside opaque atoms by ``new``."""
+    ko = key(old)
+    atom_old = old if isinstance(old, Atom) else None
+    found: dict = {}
+    _atoms_of(old, found)
+    old_atoms = frozenset(found)
+    memo: dict = {}
+    atoms_memo: dict = {}
+
+    def atoms(u: Any) -> frozenset:
+        if isinstance(u, Atom):
+            return frozenset((u,))
+        if u[0] == "q":
+            return frozenset()
+        if u not in atoms_memo:
+            atoms_memo[u] = atoms(u[1]) if u[0] == "^" else frozenset().union(*(atoms(x) for x in u[1]))
+        return atoms_memo[u]
+
+    def go(u: Any) -> Any:
+        if u in memo:
+            return memo[u]
+        if atom_old is not None:
+            hit = u == atom_old
+        else:
+            hit = not isinstance(u, Atom) and u[0] != "q" and atoms(u) == old_atoms and key(u) == ko
+        if hit:
+            r = new
+        elif isinstance(u, Atom):
+            r = _rebuild(u, [go(x) for x in _atom_args(u)]) if u.kind in _TRANSPARENT and u.args else u
+        elif u[0] == "q":
+            r = u
+        elif u[0] == "^":
+            r = ("^", go(u[1]), u[2])
+        else:
+            r = (u[0], tuple(go(x) for x in u[1]))
+        memo[u] = r
+        return r
+
+    return go(t)
+
+
+def denominators(t: Any) -> list:
+    """Bases of the negative powers in ``t`` (inside transparent atoms too), each to be nonzero."""
+    out: list = []
+    seen: set = set()
+
+    def go(u: Any) -> None:
+        if id(u) in seen:
+            return
+        seen.add(id(u))
+        if isinstance(u, Atom):
+            if u.kind in _TRANSPARENT:
+                for x in _atom_args(u):
+                    go(x)
+            if u.kind == "fn" and u.head == "Pow":
+                out.append(_from_key(u.args[0]))
+            return
+        if u[0] == "q":
+            return
+        if u[0] == "^":
+            r = _is_rational_key(key(u[1])) if u[2] < 0 else None
+            if u[2] < 0 and r != 0 and r is not None:
+                pass  # a nonzero rational
+            elif u[2] < 0:  # a root is nonzero exactly where its base is
+                b = u[1]
+                out.append(_from_key(b.args[0]) if isinstance(b, Atom) and b.kind == "root" and b.args else b)
+            go(u[1])
+            return
+        for x in u[1]:
+            go(x)
+
+    go(t)
+    return out
+
+
+# --------------------------------------------------------------------------
+# the exact ring: fmpq_mpoly over the atoms
+# --------------------------------------------------------------------------
+
+
+def _atoms_of(t: Any, out: dict) -> None:
+    if isinstance(t, Atom):
+        out.setdefault(t, None)
+    elif t[0] in ("+", "*"):
+        for x in t[1]:
+            _atoms_of(x, out)
+    elif t[0] == "^":
+        _atoms_of(t[1], out)
+
+
+class Ring:
+    """Fractions of fmpq_mpoly polynomials over the atoms of some terms (denominators combined as written)."""
+
+    def __init__(self, terms: Iterable[Any]) -> None:
+        found: dict = {}
+        for t in terms:
+            _atoms_of(t, found)
+        self.atoms = sorted(found, key=lambda a: a.label)
+        n = max(1, len(self.atoms))
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"v{i}" for i in range(n)), "degrevlex")
+        gens = self.ctx.gens()
+        self.gen = dict(zip(self.atoms, gens, strict=False))
+        self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * n: 1})
+
+    def fraction(self, t: Any) -> tuple[Any, Any]:
+        """(numerator, denominator) of ``t``; nothing is cancelled."""
+        n, dens = self._frac(t, {})
+        d = self.one
+        for poly, k in dens.values():
+            d *= poly**k
+        return n, d
+
+    def _frac(self, t: Any, memo: dict) -> tuple[Any, dict]:
+        if isinstance(t, Atom):
+            return self.gen[t], {}
+        if id(t) in memo:
+            return memo[id(t)]
+        if t[0] == "q":
+            r: tuple = (self.one * flint.fmpq(t[1].numerator, t[1].denominator), {})
+        elif t[0] == "+":
+            parts = [self._frac(a, memo) for a in t[1]]
+            lcm: dict = {}
+            for _, dens in parts:
+                for k, (poly, m) in dens.items():
+                    if m > lcm.get(k, (poly, 0))[1]:
+                        lcm[k] = (poly, m)
+            n = self.zero
+            for num, dens in parts:
+                for k, (poly, m) in lcm.items():
+                    miss = m - dens.get(k, (poly, 0))[1]
+                    if miss:
+                        num = num * poly**miss
+                n += num
+            r = (n, lcm)
+        elif t[0] == "*":
+            n = self.one
+            out: dict = {}
+            for a in t[1]:
+                num, dens = self._frac(a, memo)
+                n *= num
+                for k, (poly, m) in dens.items():
+                    out[k] = (poly, out.get(k, (poly, 0))[1] + m)
+            r = (n, out)
+        else:
+            num, dens = self._frac(t[1], memo)
+            k = t[2]
+            if k >= 0:
+                r = (num**k, {kk: (p, m * k) for kk, (p, m) in dens.items()})
+            else:
+                if num.is_zero():
+                    raise CertificateError(f"division by {_text(t[1])}, which is identically 0")
+                n = self.one
+                for p, m in dens.values():
+                    n *= p ** (m * -k)
+                if num.is_constant():
+                    r = (n * (1 / num.leading_coefficient()) ** -k, {})
+                else:
+                    r = (n, {_pkey(num): (num, -k)})
+        memo[id(t)] = r
+        return r
+
+    def polynomial(self, t: Any, what: str) -> Any:
+        n, d = self.fraction(t)
+        if not d.is_constant():
+            raise CertificateError(f"{what} is not a polynomial in its atoms")
+        return n * (1 / d.leading_coefficient())
+
+
+def _pkey(p: Any) -> tuple:
+    return tuple(sorted(p.to_dict().items()))
+
+
+def fraction_of(t: Any) -> tuple[Any, Any, Ring]:
+    """The fmpq_mpoly fraction of one term, and its ring."""
+    R = Ring([t])
+    n, d = R.fraction(t)
+    return n, d, R
+
+
+# --------------------------------------------------------------------------
+# signs: exact zero, or an arb ball that excludes 0
+# --------------------------------------------------------------------------
+
+
+def _ev(t: Any) -> Any:
+    arb = flint.arb
+    if isinstance(t, Atom):
+        k = t.kind
+        if k == "pi":
+            return arb.pi()
+        if k == "E":
+            return arb.const_e()
+        if k == "root":
+            q = t.head[2]
+            b = arb(t.head[0]) if t.head[1] == 1 else _ev(_from_key(t.args[0]))
+            if not b > 0:
+                raise _Undecided
+            return (b.log() / q).exp()
+        if k == "fn":
+            xs = [_ev(_from_key(a)) for a in t.args]
+            return _ev_fn(t.head, xs, t)
+        raise _Undecided
+    if t[0] == "q":
+        return arb(flint.fmpq(t[1].numerator, t[1].denominator))
+    if t[0] == "+":
+        s = arb(0)
+        for x in t[1]:
+            s += _ev(x)
+        return s
+    if t[0] == "*":
+        s = arb(1)
+        for x in t[1]:
+            s *= _ev(x)
+        return s
+    b = _ev(t[1])
+    if t[2] < 0 and not (b > 0 or b < 0):
+        raise _Undecided
+    return b ** t[2]
+
+
+def _ev_fn(name: str, xs: list, t: Atom) -> Any:
+    arb = flint.arb
+    x = xs[0]
+    if name in ("sin", "cos", "exp", "atan", "sinh", "cosh", "tanh"):
+        r = getattr(x, name)()
+    elif name == "tan":
+        c = x.cos()
+        if not (c > 0 or c < 0):
+            raise _Undecided
+        r = x.sin() / c
+    elif name == "log":
+        if not x > 0:
+            raise _Undecided
+        r = x.log()
+    elif name in ("asin", "acos"):
+        if not (x > -1 and x < 1):
+            raise _Undecided
+        r = getattr(x, name)()
+    elif name == "Abs":
+        r = abs(x)
+    elif name == "atan2":
+        y, xx = xs
+        if xx > 0:
+            r = (y / xx).atan()
+        elif y > 0:
+            r = arb.pi() / 2 - (xx / y).atan()
+        elif y < 0:
+            r = -arb.pi() / 2 - (xx / y).atan()
+        elif _is_rational_key(t.args[0]) == 0 and xx < 0:
+            r = arb.pi()
+        else:
+            raise _Undecided
+    elif name == "sign":
+        if x > 0 or x < 0:
+            r = arb(1) if x > 0 else arb(-1)
+        elif _is_rational_key(t.args[0]) == 0:
+            r = arb(0)
+        else:
+            raise _Undecided
+    else:
+        raise _Undecided
+    if not r.is_finite():
+        raise _Undecided
+    return r
+
+
+def sign(t: Any) -> int | None:
+    """−1, 0 or 1 for a closed real term; None if undecided (0 only when exactly 0).
+
+    >>> sign(read(sympy.pi - sympy.Rational(22, 7))), sign(read(sympy.sqrt(8) - 2 * sympy.sqrt(2)))
+    (-1, 0)
+    >>> print(sign(read(sympy.log(4) - 2 * sympy.log(2))))   # 0, but not exactly by the kernel's rules
+    None
+    """
+    try:
+        if _is_rational_key(key(t)) == 0:
+            return 0
+    except CertificateError:
+        return None
+    saved = flint.ctx.prec
+    try:
+        for bits in (64, 200, 800):
+            flint.ctx.prec = bits
+            try:
+                v = _ev(t)
+            except (_Undecided, ZeroDivisionError, ValueError):
+                return None
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
+    finally:
+        flint.ctx.prec = saved
+    return None
+
+
+def _real_value(t: Any) -> bool:
+    saved = flint.ctx.prec
+    try:
+        flint.ctx.prec = 64
+        return bool(_ev(t).is_finite())
+    except (_Undecided, ZeroDivisionError, ValueError):
+        return False
+    finally:
+        flint.ctx.prec = saved
+
+
+# ---- by form (declared assumptions) ---------------------------------------
+
+def _facts(a: Atom) -> frozenset:
+    if a.kind == "sym":
+        return declared_facts(a.head)
+    if a.kind == "undef":
+        kw = dict(getattr(a.head, "_kwargs", {}) or {})
+        return frozenset(f for f in ("real", "positive", "negative", "nonzero") if kw.get(f)) | (
+            {"real"} if kw.get("positive") or kw.get("negative") else set())
+    return frozenset()
+
+
+def is_real(t: Any) -> bool:
+    """Real by form: real symbols, rationals, π, e, +, ×, integer powers, sin, cos, exp, atan, atan2 …"""
+    if isinstance(t, Atom):
+        if t.kind in ("pi", "E"):
+            return True
+        if t.kind in ("sym", "undef"):
+            return "real" in _facts(t)
+        if t.kind == "root":
+            return t.head[1] == 1 or is_nonneg(_from_key(t.args[0]))
+        if t.kind == "fn":
+            if t.head == "Abs":
+                return True
+            return t.head in ("sin", "cos", "exp", "atan", "atan2", "sinh", "cosh", "tanh") and all(
+                is_real(_from_key(a)) for a in t.args)
+        return False
+    if t[0] == "q":
+        return True
+    if t[0] == "^":
+        return is_real(t[1])
+    return all(is_real(x) for x in t[1])
+
+
+def is_nonneg(t: Any) -> bool:
+    """≥ 0 by form: nonnegative rationals, π, e, declared symbols, |·|, even powers of reals, roots …"""
+    if isinstance(t, Atom):
+        if t.kind in ("pi", "E"):
+            return True
+        if t.kind in ("sym", "undef"):
+            return "nonnegative" in _facts(t) or "positive" in _facts(t)
+        if t.kind == "root":
+            return t.head[1] == 1 or is_nonneg(_from_key(t.args[0]))
+        if t.kind == "fn":
+            if t.head == "Abs":
+                return True
+            if t.head in ("exp", "cosh"):
+                return is_real(_from_key(t.args[0]))
+            if t.head == "atan2":
+                return is_nonneg(_from_key(t.args[0])) and is_real(_from_key(t.args[1]))
+        return False
+    if t[0] == "q":
+        return t[1] >= 0
+    if t[0] == "^":
+        return (t[2] % 2 == 0 and is_real(t[1])) or is_nonneg(t[1])
+    return all(is_nonneg(x) for x in t[1])
+
+
+def is_positive(t: Any) -> bool:
+    """> 0 by form: positive rationals, π, e, declared symbols, sums and products of positives, roots and
+    powers of positives, even powers of nonzero real symbols, exp and cosh of reals."""
+    if isinstance(t, Atom):
+        if t.kind in ("pi", "E"):
+            return True
+        if t.kind in ("sym", "undef"):
+            return "positive" in _facts(t)
+        if t.kind == "root":
+            return t.head[1] == 1 or is_positive(_from_key(t.args[0]))
+        if t.kind == "fn" and t.head in ("exp", "cosh"):
+            return is_real(_from_key(t.args[0]))
+        return False
+    if t[0] == "q":
+        return t[1] > 0
+    if t[0] == "^":
+        b = t[1]
+        return is_positive(b) or (t[2] % 2 == 0 and isinstance(b, Atom) and b.kind == "sym"
+                                  and {"real", "nonzero"} <= _facts(b))
+    return all(is_positive(x) for x in t[1])
+
+
+# --------------------------------------------------------------------------
+# the checks
+# --------------------------------------------------------------------------
+
+
+class _Context:
+    """A normalized certificate: every field read once into kernel terms."""
+
+    def __init__(self, cert: Any) -> None:
+        if not isinstance(cert, Certificate):
+            raise CertificateError(f"not a Certificate: {type(cert).__name__}")
+        self.alias: dict = {}
+        for s, a in tuple(cert.atoms):
+            if type(s) is not sympy.Dummy or getattr(s, "_assumptions_orig", {}) or s in self.alias:
+                raise CertificateError(f"bad atom table entry {s} = {a}")
+            self.alias[s] = read(a)
+        self.constraints = [self.pub(g, "a constraint") for g in tuple(cert.constraints)]
+        self.ranges = []
+        for r in tuple(cert.ranges):
+            sym = self.pub(r.symbol, "a range")
+            if not (isinstance(sym, Atom) and sym.kind in ("sym", "undef") and "real" in _facts(sym)):
+                raise CertificateError(f"a range needs a real symbol or function value, got {r.symbol}")
+            lo, hi = self.pub(r.lo, "a range"), self.pub(r.hi, "a range")
+            s = sign(("+", (hi, ("*", (("q", Fraction(-1)), lo)))))
+            if s is None or s < 0 or (s == 0 and (r.open_lo or r.open_hi)):
+                raise CertificateError(f"the range [{r.lo}, {r.hi}] is empty or not decidably nonempty")
+            self.ranges.append((sym, lo, hi, bool(r.open_lo), bool(r.open_hi)))
+
+    def pub(self, e: Any, what: str) -> Any:
+        """A field that must not contain stand-ins."""
+        if isinstance(e, sympy.Basic) and set(self.alias) & e.free_symbols:
+            raise CertificateError(f"{what}: a stand-in symbol of the atom table occurs outside numerators")
+        try:
+            return read(e)
+        except CertificateError as exc:
+            raise CertificateError(f"{what}: {exc}") from None
+
+    def inner(self, e: Any, what: str) -> Any:
+        """A numerator or cofactor, where stand-ins are read as their atoms."""
+        try:
+            return read(e, self.alias)
+        except CertificateError as exc:
+            raise CertificateError(f"{what}: {exc}") from None
+
+    def relation(self, r: Any) -> Any:
+        if type(r) is not Relation:
+            raise CertificateError(f"{r!r} is not a Relation")
+        if r.kind == "constraint":
+            if not (type(r.arg) is int and 0 <= r.arg < len(self.constraints)):
+                raise CertificateError(f"no constraint number {r.arg}")
+            return self.constraints[r.arg]
+        if r.kind == "pythagoras":
+            x = self.pub(r.arg, "a relation")
+            return ("+", (("^", function("sin", [x]), 2), ("^", function("cos", [x]), 2), ("q", Fraction(-1))))
+        if r.kind == "root":
+            a = r.arg
+            if not (isinstance(a, sympy.Pow) and isinstance(a.args[1], sympy.Rational) and a.args[1].p == 1
+                    and a.args[1].q >= 2):
+                raise CertificateError(f"{a} is not a root b**(1/q)")
+            root, base = self.pub(a, "a relation"), self.pub(a.args[0], "a relation")
+            if key(base)[1] != _ONE_KEY:
+                raise CertificateError(f"root relation for {a}: its base is not a polynomial")
+            return ("+", (("^", root, int(a.args[1].q)), ("*", (("q", Fraction(-1)), base))))
+        raise CertificateError(f"unknown relation {r.kind!r}")
+
+    def combination(self, cofactors: Any, what: str) -> list:
+        """[(cofactor term, relation term)]."""
+        return [(self.inner(c, what), self.relation(r)) for r, c in tuple(cofactors)]
+
+
+def _check_combination(R: Ring, target: Any, combo: list, what: str) -> list:
+    total = R.zero
+    polys = []
+    for c, r in combo:
+        cp, rp = R.polynomial(c, f"{what}: a cofactor"), R.polynomial(r, f"{what}: a relation")
+        total += cp * rp
+        polys.append((cp, rp))
+    if target - total != R.zero:
+        raise CertificateError(f"{what}: the cofactors do not combine to it")
+    return polys
+
+
+def _within(ctx: _Context, k: Any, lo: Any, hi: Any, *, open_lo: bool = False, strict: bool = False) -> Any:
+    if not (type(k) is int and 0 <= k < len(ctx.ranges)):
+        raise CertificateError(f"no range number {k}")
+    sym, rlo, rhi, olo, ohi = ctx.ranges[k]
+    neg = lambda u: ("*", (("q", Fraction(-1)), u))  # noqa: E731
+    ok = True
+    if lo is not None:
+        s = sign(("+", (rlo, neg(lo))))
+        ok &= s is not None and (s > 0 or (s == 0 and (olo or not (open_lo or strict))))
+    if hi is not None:
+        s = sign(("+", (hi, neg(rhi))))
+        ok &= s is not None and (s > 0 or (s == 0 and (ohi or not strict)))
+    return sym if ok else None
+
+
+def _check_rewrite(ctx: _Context, rw: Rewrite, old: Any, new: Any, out: list) -> None:
+    rule = str(rw.rule)
+    data = tuple(rw.data)
+    neg = lambda u: ("*", (("q", Fraction(-1)), u))  # noqa: E731
+    if rule == "ideal":
+        combo = ctx.combination(data, f"rewrite {rw.old} → {rw.new}")
+        R = Ring([old, new] + [x for cr in combo for x in cr])
+        (n1, d1), (n2, d2) = R.fraction(old), R.fraction(new)
+        out.append((R, n1 * d2 - n2 * d1, _check_combination(R, n1 * d2 - n2 * d1, combo,
+                                                             f"rewrite {rw.old} → {rw.new}")))
+        return
+    if rule in ("sin-add", "cos-add"):
+        a = ctx.pub(data[0], rule) if len(data) == 1 else None
+        name = rule[:3]
+        if a is None or not (isinstance(old, Atom) and old.kind == "fn" and old.head == name):
+            raise CertificateError(f"{rule}: {rw.old} is not a {name}")
+        x = _from_key(old.args[0])
+        b = ("+", (x, neg(a)))
+        sa, ca, sb, cb = function("sin", [a]), function("cos", [a]), function("sin", [b]), function("cos", [b])
+        want = ("+", (("*", (sa, cb)), ("*", (ca, sb)))) if name == "sin" else ("+", (("*", (ca, cb)),
+                                                                                     neg(("*", (sa, sb)))))
+        if not _same_fraction(want, new):
+            raise CertificateError(f"{rule}: {rw.old} → {rw.new} is not the addition law with A = {data[0]}")
+        return
+    if rule == "abs-nonneg":
+        if not (isinstance(old, Atom) and old.kind == "fn" and old.head == "Abs"
+                and key(new) == old.args[0] and is_nonneg(new)):
+            raise CertificateError(f"abs-nonneg: {rw.old} → {rw.new}, but it is not nonnegative by its form")
+        return
+    k = data[0] if data else None
+    if rule == "abs":
+        if type(k) is int and 0 <= k < len(ctx.ranges):
+            th = ctx.ranges[k][0]
+            if old == function("Abs", [th]):
+                if key(new) == key(th) and _within(ctx, k, ZERO, None):
+                    return
+                if key(new) == key(neg(th)) and _within(ctx, k, None, ZERO):
+                    return
+        raise CertificateError(f"abs: {rw.old} → {rw.new} is not licensed by range {k}")
+    if rule == "abs-sin":
+        if type(k) is int and 0 <= k < len(ctx.ranges):
+            th = ctx.ranges[k][0]
+            s = function("sin", [th])
+            if old == function("Abs", [s]) and key(new) == key(s) and _within(ctx, k, ZERO, _PI):
+                return
+        raise CertificateError(f"abs-sin: {rw.old} → {rw.new} is not licensed by range {k}")
+    if rule == "atan2":
+        if type(k) is int and 0 <= k < len(ctx.ranges) and len(data) == 2:
+            th = ctx.ranges[k][0]
+            kk = ctx.pub(data[1], "atan2")
+            if not is_positive(kk):
+                raise CertificateError(f"atan2: the factor {data[1]} is not shown positive")
+            want = function("atan2", [("*", (kk, function("sin", [th]))), ("*", (kk, function("cos", [th])))])
+            if old == want and key(new) == key(th) and _within(ctx, k, neg(_PI), _PI, open_lo=True):
+                return
+        raise CertificateError(f"atan2: {rw.old} → {rw.new} is not licensed by range {k}")
+    raise CertificateError(f"unknown rule {rule!r}")
+
+
+def _same_fraction(a: Any, b: Any) -> bool:
+    R = Ring([a, b])
+    (n1, d1), (n2, d2) = R.fraction(a), R.fraction(b)
+    return n1 * d2 - n2 * d1 == R.zero
+
+
+def _check_dismissal(ctx: _Context, c: Condition, d: Any, printed: list, out: list) -> None:
+    why = tuple(c.dismissal or ())
+    if why == ("positive",):
+        if not is_positive(d):
+            raise CertificateError(f"{c.expr} is not positive by its form and declared assumptions")
+        return
+    if why and why[0] == "equals" and len(why) == 5:
+        _, value, n_s, m_s, cof = why
+        v = ctx.pub(value, "a dismissal")
+        r = _is_rational_key(key(v))
+        if not ((r is not None and r != 0) or is_positive(v)):
+            raise CertificateError(f"dismissal of {c.expr}: {value} is neither a nonzero rational nor positive")
+        combo = ctx.combination(cof, f"dismissal of {c.expr}")
+        N, M = ctx.inner(n_s, "a dismissal"), ctx.inner(m_s, "a dismissal")
+        R = Ring([d, N, M, v] + [x for cr in combo for x in cr])
+        fn, fd = R.fraction(d)
+        Np, Mp = R.polynomial(N, "N"), R.polynomial(M, "M")
+        if not (_proportional(Np, fn) and Np * fd == Mp * fn):
+            raise CertificateError(f"dismissal of {c.expr}: {n_s}/{m_s} is not its fraction")
+        target = Np - R.polynomial(v, "P") * Mp
+        out.append((R, target, _check_combination(R, target, combo, f"dismissal of {c.expr}")))
+        return
+    if why and why[0] == "same-as" and len(why) == 6:
+        _, other, lam, n_s, n_o, cof = why
+        o = ctx.pub(other, "a dismissal")
+        lam_t = ctx.pub(lam, "a dismissal")
+        lr = _is_rational_key(key(lam_t))
+        if not any(key(o) == key(p) for p in printed) or lr is None or lr == 0:
+            raise CertificateError(f"dismissal of {c.expr}: {other} is not a printed condition, or λ = {lam}")
+        combo = ctx.combination(cof, f"dismissal of {c.expr}")
+        N, No = ctx.inner(n_s, "a dismissal"), ctx.inner(n_o, "a dismissal")
+        R = Ring([d, o, N, No] + [x for cr in combo for x in cr])
+        Np, Nop = R.polynomial(N, "N"), R.polynomial(No, "Nₑ")
+        if not (_proportional(Np, R.fraction(d)[0]) and _proportional(Nop, R.fraction(o)[0])):
+            raise CertificateError(f"dismissal of {c.expr}: the stated numerators are not those of it and {other}")
+        target = Np - Nop * flint.fmpq(lr.numerator, lr.denominator)
+        out.append((R, target, _check_combination(R, target, combo, f"dismissal of {c.expr}")))
+        return
+    if why and why[0] == "range" and len(why) == 2:
+        k = why[1]
+        inner = _from_key(d.args[0]) if isinstance(d, Atom) and d.kind == "fn" and d.head == "Abs" else d
+        if type(k) is int and 0 <= k < len(ctx.ranges):
+            th = ctx.ranges[k][0]
+            if key(inner) == key(th) and (_within(ctx, k, ZERO, None, strict=True)
+                                          or _within(ctx, k, None, ZERO, strict=True)):
+                return
+            s = function("sin", [th])
+            neg_pi = ("*", (("q", Fraction(-1)), _PI))
+            if key(inner) == key(s) and (_within(ctx, k, ZERO, _PI, strict=True)
+                                         or _within(ctx, k, neg_pi, ZERO, strict=True)):
+                return
+        raise CertificateError(f"dismissal of {c.expr}: range {k} does not keep it away from 0")
+    raise CertificateError(f"unknown dismissal {why!r}")
+
+
+def _closed(t: Any) -> bool:
+    """No symbols, function values or opaque nodes: a number."""
+    found: dict = {}
+    _atoms_of(t, found)
+    return not any(a.kind in ("sym", "undef", "deriv", "opaque")
+                   or (a.kind in ("fn", "root") and not all(_closed(_from_key(k)) for k in a.args)) for a in found)
+
+
+def _nonzero_key(d: Any) -> tuple:
+    """The key of the plainest term that is nonzero exactly where ``d`` is (|A|, c·Aⁿ, ⁿ√A ≠ 0 ⇔ A ≠ 0)."""
+    for _ in range(100):
+        if isinstance(d, Atom) and ((d.kind == "fn" and d.head == "Abs") or (d.kind == "root" and d.args)):
+            d = _from_key(d.args[0])
+            continue
+        if isinstance(d, Atom):
+            return key(d)
+        n, den = key(d)
+        terms = dict(n)
+        if den == _ONE_KEY and len(terms) == 1:
+            (m, c), = terms.items()
+            if len(m) == 1 and c != 0:
+                (a, _e), = m
+                d = a
+                continue
+        return (n, den)
+    raise CertificateError("a condition nested too deeply")
+
+
+def _proportional(p: Any, q: Any) -> bool:
+    if p.is_zero() or q.is_zero():
+        return p.is_zero() and q.is_zero()
+    return p * q.leading_coefficient() == q * p.leading_coefficient()
 
 
 def check(cert: Certificate) -> bool:
     """Accept ``cert`` (return True) or raise :class:`CertificateError` naming the failed step."""
-    cert = _normalized(cert)
-    stand_in = _stand_ins(cert)
-    needed: set = set()
-    for comp in cert.components:
-        cur = comp.claim
-        needed |= denominators(cur)
-        for rw in comp.rewrites:
-            nxt = apply_rewrite(cur, rw.old, rw.new)
-            if nxt == cur:
-                raise CertificateError(f"rewrite {rw.old} → {rw.new}: {rw.old} does not occur "
-                                       f"(outside derivatives, integrals and other opaque nodes)")
-            _check_rewrite(rw, cert, stand_in)
-            cur = nxt
-            needed |= denominators(cur)
-        if cur != comp.result:
-            raise CertificateError(f"the rewrites give {cur}, not the stated result {comp.result}")
-        A = Algebra([cur, comp.numerator], stand_in=dict(stand_in))
-        num, stated = A.fraction(cur).numer, A.polynomial(comp.numerator)
-        if (num == 0) != (stated == 0) or (num != 0 and num * stated.LC != stated * num.LC):
-            raise CertificateError(f"{comp.numerator} is not the numerator of {cur}")
-        _in_ideal(comp.numerator, comp.cofactors, cert.constraints, f"numerator {comp.numerator}", stand_in)
-    for d in needed:
-        if Algebra([d], stand_in=dict(stand_in)).fraction(d).numer == 0:
-            raise CertificateError(f"division by {d}, which is identically 0")
-    stated_conditions = {c.expr for c in cert.conditions}
-    missing = needed - stated_conditions
-    if missing:
-        raise CertificateError(f"denominator(s) not among the conditions: {sorted(map(str, missing))}")
-    kept = [c for c in cert.conditions if c.dismissal is None]
-    printed = {c.expr for c in kept}
-    for c in cert.conditions:
-        if c.dismissal is not None:
-            _check_dismissal(c, cert, stand_in, printed)
-    _check_point(cert, kept)
+    _check(cert)
     return True
+
+
+def identities(cert: Certificate) -> list:
+    """Check ``cert`` and return its ring identities: ``(what, ring, target, [(cofactor, relation)])``,
+    fmpq_mpoly polynomials with ``target = Σ cofactor·relation`` (for an independent checker)."""
+    return _check(cert)
+
+
+def _check(cert: Certificate) -> list:
+    ctx = _Context(cert)
+    found: list = []
+    needed: list = []
+    for j, comp in enumerate(tuple(cert.components)):
+        if type(comp) is not ComponentCertificate:
+            raise CertificateError(f"not a ComponentCertificate: {comp!r}")
+        claim = ctx.pub(comp.claim, "the claim")
+        cur = claim
+        needed += denominators(cur)
+        for rw in tuple(comp.rewrites):
+            if type(rw) is not Rewrite:
+                raise CertificateError(f"not a Rewrite: {rw!r}")
+            old, new = ctx.pub(rw.old, "a rewrite"), ctx.pub(rw.new, "a rewrite")
+            nxt = substitute(cur, old, new)
+            if nxt == cur and key(old) == key(new):
+                continue  # the same term on the kernel's terms: nothing to check
+            if nxt == cur:
+                raise CertificateError(f"rewrite {rw.old} → {rw.new}: {rw.old} does not occur (outside opaque nodes)")
+            start = len(found)
+            _check_rewrite(ctx, rw, old, new, found)
+            for i in range(start, len(found)):
+                found[i] = (f"component {j}: rewrite {rw.old} → {rw.new}", *found[i])
+            cur = nxt
+            needed += denominators(cur)
+        result = ctx.pub(comp.result, "a result")
+        needed += denominators(result)
+        if not _same_fraction(cur, result):
+            raise CertificateError(f"the rewrites do not give the stated result {comp.result}")
+        combo = ctx.combination(comp.cofactors, f"component {j}")
+        stated = ctx.inner(comp.numerator, "a numerator")
+        R = Ring([result, stated] + [x for cr in combo for x in cr])
+        num, sp = R.fraction(result)[0], R.polynomial(stated, f"numerator {comp.numerator}")
+        if not _proportional(num, sp):
+            raise CertificateError(f"{comp.numerator} is not the numerator of {comp.result}")
+        found.append((f"component {j}: numerator", R, sp, _check_combination(R, sp, combo, f"component {j}")))
+    for d in needed:
+        if fraction_of(d)[0].is_zero():
+            raise CertificateError(f"division by {_text(d)}, which is identically 0")
+    conds = []
+    for c in tuple(cert.conditions):
+        if type(c) is not Condition:
+            raise CertificateError(f"not a Condition: {c!r}")
+        conds.append((c, ctx.pub(c.expr, "a condition")))
+    needed = [d for d in needed if not (_closed(d) and sign(d) in (1, -1))]  # nonzero constants
+    keys = {_nonzero_key(d) for _, d in conds}
+    missing = [d for d in needed if _nonzero_key(d) not in keys]
+    if missing:
+        raise CertificateError(f"denominator(s) not among the conditions: {[_text(d) for d in missing[:3]]}")
+    printed = [d for c, d in conds if c.dismissal is None]
+    for c, d in conds:
+        if c.dismissal is not None:
+            start = len(found)
+            _check_dismissal(ctx, c, d, printed, found)
+            for i in range(start, len(found)):
+                found[i] = (f"dismissal of {c.expr}", *found[i])
+    _point(ctx, tuple(cert.point), printed)
+    return found
+
+
+# --------------------------------------------------------------------------
+# the point
+# --------------------------------------------------------------------------
+
+
+def _instantiate(t: Any, env: dict, fenv: dict) -> Any:
+    if isinstance(t, Atom):
+        if t.kind == "sym":
+            if t not in env:
+                raise CertificateError(f"the point gives no value to {t.label}")
+            return env[t]
+        if t.kind in ("undef", "deriv"):
+            a = Atom(t.kind, t.head, tuple(key(_instantiate(_from_key(x), env, fenv)) for x in t.args))
+            if a not in fenv:
+                raise CertificateError(f"the point gives no value to {t.label}")
+            return fenv[a]
+        if t.kind in ("fn", "root") and t.args:
+            return _rebuild(t, [_instantiate(_from_key(x), env, fenv) for x in t.args])
+        if t.kind == "opaque":
+            raise CertificateError(f"the point cannot evaluate {t.label}")
+        return t
+    if t[0] == "q":
+        return t
+    if t[0] == "^":
+        return ("^", _instantiate(t[1], env, fenv), t[2])
+    return (t[0], tuple(_instantiate(x, env, fenv) for x in t[1]))
+
+
+def _holds(fact: str, v: Any) -> bool:
+    s = sign(v)
+    r = _is_rational_key(key(v))
+    return {"real": _real_value(v), "positive": s == 1, "negative": s == -1, "nonnegative": s in (0, 1),
+            "nonpositive": s in (0, -1), "nonzero": s in (1, -1), "rational": r is not None,
+            "integer": r is not None and r.denominator == 1,
+            "even": r is not None and r.denominator == 1 and r.numerator % 2 == 0,
+            "odd": r is not None and r.denominator == 1 and r.numerator % 2 == 1}[fact]
+
+
+def _environment(ctx: _Context, point: tuple) -> tuple[dict, dict]:
+    env: dict = {}
+    fenv: dict = {}
+    heads: dict = {}
+    entries = []
+    for a, v in point:
+        at, vt = ctx.pub(a, "the point"), ctx.pub(v, "the point")
+        if not (isinstance(at, Atom) and at.kind in ("sym", "undef", "deriv")):
+            raise CertificateError("the point may give values only to symbols and undefined functions f(…), f′(…)")
+        _atoms: dict = {}
+        _atoms_of(vt, _atoms)
+        if any(x.kind in ("sym", "undef", "deriv", "opaque") for x in _atoms) or not _real_value(vt):
+            raise CertificateError(f"the point's value {v} of {a} is not an exact real number")
+        for fact in _facts(at):
+            if not _holds(fact, vt):
+                raise CertificateError(f"the point's value {v} of {a} is not {fact}")
+        if at.kind == "sym":
+            if at in env:
+                raise CertificateError(f"the point gives {a} two values")
+            env[at] = vt
+        else:
+            entries.append((at, vt, a))
+    for at, vt, a in entries:
+        args = [_instantiate(_from_key(x), env, fenv) for x in at.args]
+        inst = Atom(at.kind, at.head, tuple(key(x) for x in args))
+        if inst in fenv:
+            if key(fenv[inst]) != key(vt):
+                raise CertificateError(f"the point gives {a} two values at the same argument")
+            continue
+        for other_args, other in heads.get((at.kind, at.head), []):
+            if not any(sign(("+", (x, ("*", (("q", Fraction(-1)), y))))) in (1, -1)
+                       for x, y in zip(args, other_args, strict=True)):
+                raise CertificateError(f"the point gives {a} and {other} values at arguments that are not "
+                                       f"decidably different")
+        heads.setdefault((at.kind, at.head), []).append((args, a))
+        fenv[inst] = vt
+    return env, fenv
+
+
+def _point(ctx: _Context, point: tuple, printed: Sequence[Any]) -> None:
+    env, fenv = _environment(ctx, point)
+    for i, g in enumerate(ctx.constraints):
+        if _is_rational_key(key(_instantiate(g, env, fenv))) != 0:
+            raise CertificateError(f"the point does not satisfy constraint {i} exactly")
+    neg = lambda u: ("*", (("q", Fraction(-1)), u))  # noqa: E731
+    for sym, lo, hi, olo, ohi in ctx.ranges:
+        v = _instantiate(sym, env, fenv)
+        s1, s2 = sign(("+", (v, neg(lo)))), sign(("+", (hi, neg(v))))
+        if s1 is None or s2 is None or s1 < 0 or s2 < 0 or (olo and s1 == 0) or (ohi and s2 == 0):
+            raise CertificateError(f"the point does not satisfy the range of {sym.label}")
+    for d in printed:
+        if sign(_instantiate(d, env, fenv)) in (0, None):
+            raise CertificateError(f"the point does not show {_text(d)} ≠ 0")
+
+
+def check_point(cert: Certificate) -> bool:
+    """Only the point of ``cert``: every constraint, range, declared assumption and printed condition holds."""
+    ctx = _Context(cert)
+    printed = [ctx.pub(c.expr, "a condition") for c in tuple(cert.conditions) if c.dismissal is None]
+    _point(ctx, tuple(cert.point), printed)
+    return True
+
+
+def check_counterexample(cert: Certificate, lhs: Any, rhs: Any) -> tuple[Any, Any]:
+    """A refutation: the point of ``cert`` satisfies the assumptions and ``lhs − rhs`` is decidably nonzero
+    there (an arb ball that excludes 0).  Returns the two values (terms); CertificateError otherwise."""
+    ctx = _Context(cert)
+    env, fenv = _environment(ctx, tuple(cert.point))
+    _point(ctx, tuple(cert.point), [])
+    a, b = _instantiate(ctx.pub(lhs, "the left side"), env, fenv), _instantiate(ctx.pub(rhs, "the right side"),
+                                                                              env, fenv)
+    s = sign(("+", (a, ("*", (("q", Fraction(-1)), b)))))
+    if s not in (1, -1):
+        raise CertificateError("the two sides are not decidably different at the point")
+    return a, b
+
+
+def compare(a: Any, b: Any) -> int | None:
+    """The sign of ``a − b`` for two closed sympy numbers, on the kernel's terms (None: undecided)."""
+    return sign(("+", (read(a), ("*", (("q", Fraction(-1)), read(b))))))
+
+
+def is_polynomial(e: Any) -> bool:
+    """``e`` has no denominator other than a rational (read as the kernel reads it)."""
+    return key(read(e))[1] == _ONE_KEY
+
+
+def value_text(t: Any, digits: int = 12) -> str:
+    """A closed term as an arb ball's midpoint with a bound, e.g. ``0.5 (± 1e-15)``."""
+    saved = flint.ctx.prec
+    try:
+        flint.ctx.prec = 128
+        v = _ev(t)
+        return v.str(digits, radius=False) + f" (|error| < 1e-{digits})"
+    except (_Undecided, ZeroDivisionError, ValueError):
+        return _text(t)
+    finally:
+        flint.ctx.prec = saved
+
+
+# --------------------------------------------------------------------------
+# printing (not trusted)
+# --------------------------------------------------------------------------
+
+
+def _text(t: Any) -> str:
+    if isinstance(t, Atom):
+        return t.label
+    if t[0] == "q":
+        return str(t[1])
+    if t[0] == "^":
+        return f"({_text(t[1])})^{t[2]}"
+    return "(" + (" + " if t[0] == "+" else "·").join(_text(x) for x in t[1]) + ")"
+
+
+def explain(cert: Certificate) -> str:
+    """The certificate as text, to be read by hand: constraints, atoms, steps, conditions, point."""
+    s = sympy.sstr
+    lines = ["Certificate"]
+    lines += [f"  constraint g{i} = {s(g)}  (assumed = 0)" for i, g in enumerate(cert.constraints)]
+    lines += [f"  range {k}: {r.lo} {'<' if r.open_lo else '≤'} {r.symbol} {'<' if r.open_hi else '≤'} {r.hi}"
+              for k, r in enumerate(cert.ranges)]
+    lines += [f"  atom {a} = {s(b)}" for a, b in cert.atoms]
+    for j, comp in enumerate(cert.components):
+        lines.append(f"  component {j}: {s(comp.claim)} = 0")
+        for rw in comp.rewrites:
+            lines.append(f"    rewrite [{rw.rule}] {s(rw.old)} → {s(rw.new)}")
+        lines.append(f"    numerator N = {s(comp.numerator)}")
+        lines.append("    N = " + (" + ".join(f"({s(c)})·{r.kind}[{s(r.arg)}]" for r, c in comp.cofactors) or "0"))
+    for c in cert.conditions:
+        lines.append(f"  condition: {s(c.expr)} ≠ 0" + (f" ({c.dismissal[0]})" if c.dismissal else " (printed)"))
+    if cert.point:
+        lines.append("  a point where the assumptions hold: " + ", ".join(f"{a} = {s(v)}" for a, v in cert.point))
+    return "\n".join(lines)

@@ -188,11 +188,28 @@ def _describe(s: Any) -> str:
     return f"a {s}"
 
 
+def _forbidden(e: Any) -> str | None:
+    """Why ``e`` cannot be proven about, or None: Floats, infinities, nan, AccumBounds,
+    non-commutative symbols, matrix expressions, symbols that may be infinite."""
+    if not isinstance(e, sympy.Basic):
+        return f"{e!r} is not a sympy expression"
+    if e.has(sympy.Float):
+        return f"a Float in {e}: proofs are exact"
+    if e.has(sympy.oo, -sympy.oo, sympy.zoo, sympy.nan) or e.atoms(sympy.AccumBounds):
+        return f"{e} is not finite (oo, zoo, nan or AccumBounds; a division by 0?)"
+    if isinstance(e, sympy.MatrixBase) or e.atoms(sympy.MatrixExpr) or isinstance(e, sympy.MatrixExpr):
+        return f"{e} is a matrix expression: prove its components"
+    if any(a.is_commutative is False for a in e.atoms()) or any(
+            f.is_commutative is False for f in e.atoms(sympy.Function)):
+        return f"{e} is not commutative: quaternions are proven by their components"
+    if any(s.is_finite is False or s.is_infinite for s in e.free_symbols):
+        return f"{e} has a symbol that may be infinite"
+    return None
+
+
 def _refuse_unsupported(e: Any) -> None:
     """TypeError for what the proof engine does not model (non-commuting symbols, matrix expressions),
     ValueError for values that are not finite numbers (oo, zoo from a division by 0, nan)."""
-    from .kernel import _forbidden
-
     why = _forbidden(e)
     if why is None:
         return
@@ -346,15 +363,14 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
 
 def _point_with(search: Search, key: tuple, kept: list) -> tuple | None:
     """A point of the assumptions where every kept condition is nonzero: the cached one if it works."""
-    from .kernel import _check_point
+    from .kernel import check_point
 
     if not kept:
         return _POINTS[key]
     candidate = _extend(search, _POINTS[key], kept)
     if candidate is not None:
         try:
-            _check_point(Certificate(tuple(search.constraints), tuple(search.ranges), (), tuple(kept), candidate),
-                         kept)
+            check_point(Certificate(tuple(search.constraints), tuple(search.ranges), (), tuple(kept), candidate))
             return candidate
         except CertificateError:
             pass

@@ -40,12 +40,9 @@ from sympy.polys.monomials import monomial_div, monomial_lcm
 from sympy.polys.rings import PolyElement
 
 from .assumptions import AngleRange
-from .kernel import (
+from .kernel import CertificateError, Condition, Relation, Rewrite
+from .polyview import (
     Algebra,
-    CertificateError,
-    Condition,
-    Relation,
-    Rewrite,
     apply_rewrite,
     denominators,
     is_declared_positive,
@@ -491,7 +488,7 @@ class Search:
 
     def _range_keeping_from_zero(self, d: sympy.Expr) -> int | None:
         """The index of an AngleRange that keeps d (θ, |θ|, sin θ, |sin θ|) away from 0, if any."""
-        from .kernel import _strictly_within
+        from .polyview import strictly_within as _strictly_within
 
         inner = d.args[0] if isinstance(d, sympy.Abs) else d
         for k, rng in enumerate(self.ranges):
@@ -519,7 +516,7 @@ class Search:
     def point(self, conditions: Sequence[Condition] = (), extra: Iterable[Any] = (),
               attempts: int = 48) -> tuple | None:
         """Exact values for the variables of the assumptions (and ``conditions``) satisfying them, or None."""
-        from .kernel import Certificate, CertificateError, _check_point
+        from .kernel import Certificate, CertificateError, check_point
 
         exprs = list(self.constraints) + [r.symbol for r in self.ranges] + [c.expr for c in conditions]
         exprs += list(extra)
@@ -535,7 +532,7 @@ class Search:
             cert = Certificate(tuple(self.constraints), tuple(self.ranges), (), tuple(conditions),
                                tuple(sorted(assign.items(), key=lambda kv: sympy.default_sort_key(kv[0]))))
             try:
-                _check_point(cert, list(conditions))
+                check_point(cert)
             except CertificateError:
                 continue
             return cert.point
@@ -624,7 +621,7 @@ def _substitute(e: Any, assign: dict) -> Any:
 
 def _real_roots(poly_expr: Any, x: Any) -> list | None:
     """Exact real roots of a polynomial of degree ≤ 2 in x (None if it is not one)."""
-    from .kernel import sign_of_number
+    from .polyview import sign_of_number
 
     try:
         P = sympy.Poly(poly_expr, x)
@@ -679,7 +676,7 @@ def _zero_cover(g: Any, free: list, ranged: dict, assign: dict, rng: random.Rand
 def _attempt(constraints: list, variables: list, trig: set, ranged: dict, rng: random.Random,
              sparsity: float = 0.0) -> dict | None:
     """One greedy try: for each constraint fix its other variables, solve for one exactly."""
-    from .kernel import sign_of_number
+    from .polyview import sign_of_number
 
     assign: dict = {}
     order = sorted(range(len(constraints)), key=lambda i: (len(_variables([constraints[i]])), i))
