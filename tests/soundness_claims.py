@@ -5,6 +5,7 @@ other PYTHONHASHSEED values (``python tests/soundness_claims.py`` prints one
 verdict line per claim) — a verdict must not depend on the hash seed.
 """
 
+import numpy as np
 import sympy as sp
 from sympy import Float
 from sympy import Rational as R
@@ -22,6 +23,13 @@ f = sp.Function("f", real=True)
 P, Q = [qs.unit(p, "p")], [qs.unit(p, "p"), qs.unit(q, "q")]
 v = qs.unit_vector(phi, psi)
 g = sp.expand(qs.norm_squared(p) - 1)
+u, v_ = sp.symbols("u v", real=True)
+F, G, H = sp.Function("F", real=True), sp.Function("g", nonnegative=True), sp.Function("h", integer=True)
+XP = sp.Symbol("x", extended_positive=True)
+#: exact zeros in disguise, which sympy's evalf gets only approximately
+LOGZ = sp.log(4) - 2 * sp.log(2)
+HYPZ = sp.cosh(1) ** 2 - sp.sinh(1) ** 2 - 1
+RADZ = sp.sqrt(3 + 2 * sp.sqrt(2)) - 1 - sp.sqrt(2)
 rng0pi = [qs.AngleRange(th, 0, sp.pi)]
 ONE = Quaternion(1, 0, 0, 0)
 
@@ -126,6 +134,76 @@ FALSE = {
         + sp.Symbol("q", rational=True) ** 2, 2, [qs.Constraint(sp.Symbol("q", rational=True) ** 2 - 2)]),
     "nothing to prove": lambda: qs.prove_zero([]),
     "a string assumption": lambda: qs.prove_zero(x, ["x > 0"]),
+    # issue 16, cause 1: sympy's evaluation (low-precision evalf) inside rewrites and point checks
+    "sign(sin(u + log 4 − 2 log 2)) = −1 given u = 0": lambda: qs.prove_equal(
+        sp.sign(sp.sin(u + LOGZ)), -1, [qs.Constraint(u)]),
+    "sign(sin(u + log 4 − 2 log 2)) = 1 given u = 0": lambda: qs.prove_equal(
+        sp.sign(sp.sin(u + LOGZ)), 1, [qs.Constraint(u)]),
+    "ceiling(u + log 4 − 2 log 2) = 1 given u = 0": lambda: qs.prove_equal(
+        sp.ceiling(u + LOGZ), 1, [qs.Constraint(u)]),
+    "floor(u + log 4 − 2 log 2) = −1 given u = 0": lambda: qs.prove_equal(
+        sp.floor(u + LOGZ), -1, [qs.Constraint(u)]),
+    "atan2(u + log 4 − 2 log 2, −1) = −π given u = 0": lambda: qs.prove_equal(
+        sp.atan2(u + LOGZ, -1), -sp.pi, [qs.Constraint(u)]),
+    "sign(u + cosh²1 − sinh²1 − 1) = 1 given u = 0": lambda: qs.prove_equal(
+        sp.sign(u + HYPZ), 1, [qs.Constraint(u)]),
+    "floor(u + √(3 + 2√2) − 1 − √2) = −1 given u = 0": lambda: qs.prove_equal(
+        sp.floor(u + RADZ), -1, [qs.Constraint(u)]),
+    "Max(u + log 4 − 2 log 2, 0) = log 4 − 2 log 2 + 1 given u = 0": lambda: qs.prove_equal(
+        sp.Max(u + LOGZ, 0), LOGZ + 1, [qs.Constraint(u)]),
+    "u = 1 given u = 0 and sign(sin(u + cosh²1 − sinh²1 − 1)) = −1": lambda: qs.prove_equal(
+        u, 1, [qs.Constraint(u), qs.Constraint(sp.sign(sp.sin(u + HYPZ)) + 1)]),
+    "u = 1 given u = 0 and ceiling(u + log 4 − 2 log 2) = 1": lambda: qs.prove_equal(
+        u, 1, [qs.Constraint(u), qs.Constraint(sp.ceiling(u + LOGZ) - 1)]),
+    # cause 2: interval arithmetic that is not an enclosure; empty or undecidable ranges
+    "atan2(sin θ, cos θ) = θ on [0, 2π − atan2(0, 355/113 − π)]": lambda: qs.prove_equal(
+        sp.atan2(sp.sin(th), sp.cos(th)), th,
+        [qs.AngleRange(th, 0, 2 * sp.pi - sp.atan2(0, R(355, 113) - sp.pi, evaluate=False))]),
+    "|θ| = θ on [atan2(0, 355/113 − π) − 1, 1]": lambda: qs.prove_equal(
+        sp.Abs(th), th, [qs.AngleRange(th, sp.atan2(0, R(355, 113) - sp.pi, evaluate=False) - 1, 1)]),
+    "|θ| = θ on the empty range [22/7, π]": lambda: qs.prove_equal(
+        sp.Abs(th), th, [qs.AngleRange(th, R(22, 7), sp.pi)]),
+    "|θ| = θ on the empty range (1, 1)": lambda: qs.prove_equal(
+        sp.Abs(th), th, [qs.AngleRange(th, 1, 1, open_lo=True)]),
+    "|θ| = θ on [log 4 − 2 log 2, 1] (undecidable bound)": lambda: qs.prove_equal(
+        sp.Abs(th), th, [qs.AngleRange(th, LOGZ, 1)]),
+    "|sin θ| = sin θ on [0, 355/113]": lambda: qs.prove_equal(
+        sp.Abs(sp.sin(th)), sp.sin(th), [qs.AngleRange(th, 0, R(355, 113))]),
+    # cause 3: symbol assumptions that a verdict cannot state
+    "|x| = x, x extended_positive": lambda: qs.prove_equal(sp.Abs(XP), XP),
+    "|z| = z, z polar": lambda: qs.prove_equal(sp.Abs(sp.Symbol("z", polar=True)), sp.Symbol("z", polar=True)),
+    "z + 1 = 1, z zero": lambda: qs.prove_equal(sp.Symbol("z", zero=True) + x, x),
+    "n ≥ 2 ⇒ |n − 1| = n − 1, n prime": lambda: qs.prove_equal(
+        sp.Abs(sp.Symbol("n", prime=True) - 1), sp.Symbol("n", prime=True) - 1),
+    "x = 1 given x = 1, x real=False": lambda: qs.prove_equal(
+        sp.Symbol("x", real=False), 1, [qs.Constraint(sp.Symbol("x", real=False) - 1)]),
+    # cause 4: points for undefined functions that no function has
+    "x = 1 given f_uv − f_vu = 1": lambda: qs.prove_equal(
+        x, 1, [qs.Constraint(sp.Derivative(F(u, v_), u, v_) - sp.Derivative(F(u, v_), v_, u) - 1)]),
+    "x = 1 given g(u) = 0, g′(u) = 1, g ≥ 0": lambda: qs.prove_equal(
+        x, 1, [qs.Constraint(G(u)), qs.Constraint(sp.diff(G(u), u) - 1)]),
+    "x = 1 given h′(u) = 1, h integer-valued": lambda: qs.prove_equal(
+        x, 1, [qs.Constraint(sp.diff(H(u), u) - 1)]),
+    "x·(f(u) − f(1))/(f(u) − f(1)) = x given u = sin²(π/7) + cos²(π/7)": lambda: qs.prove_equal(
+        (x * f(u) - x * f(1)) / (f(u) - f(1)), x, [qs.Constraint(u - sp.sin(sp.pi / 7) ** 2
+                                                                 - sp.cos(sp.pi / 7) ** 2)]),
+    "f(u) = 0, f(1) = 1 given u = √(3 + 2√2) − √2": lambda: qs.prove_equal(
+        f(u) - f(1), -1, [qs.Constraint(u - RADZ - 1)]),
+    # cause 5: shapes through numpy object arrays and sympy.Array
+    "4-vector (numpy) = 2×2 sympy.Array": lambda: qs.prove_equal(
+        np.array([a, b, c, d], dtype=object), sp.Array([[a, b], [c, d]])),
+    "row = column (sympy.Array)": lambda: qs.prove_equal(sp.Array([[a, b]]), sp.Array([[a], [b]])),
+    "row = column (numpy)": lambda: qs.prove_equal(np.array([[a, b]], dtype=object), np.array([[a], [b]], dtype=object)),
+    "Quaternion = sympy.Array of 4": lambda: qs.prove_equal(Quaternion(a, b, c, d), sp.Array([a, b, c, d])),
+    "2×2 Matrix = 2×2 numpy array of other entries": lambda: qs.prove_equal(
+        sp.Matrix([[a, b], [c, d]]), np.array([[a, c], [b, d]], dtype=object)),
+    "list of 2 = numpy array of 2": lambda: qs.prove_equal([a, b], np.array([a, b], dtype=object)),
+    # cause 7: claims sympy builds as 0 (TRIVIAL, never PROVEN) and false ones that are refuted
+    "sin(acos(7823207/7823209)) = 0": lambda: qs.prove_zero(sp.sin(sp.acos(R(7823207, 7823209)))),
+    "x = x (built as 0 = 0)": lambda: qs.prove_equal(x, x),
+    "sign(u) = 1 given u = 0": lambda: qs.prove_equal(sp.sign(u), 1, [qs.Constraint(u)]),
+    "cos(x + π/2) = sin x": lambda: qs.prove_equal(sp.cos(x + sp.pi / 2), sp.sin(x)),
+    "sin(x − π) = sin x": lambda: qs.prove_equal(sp.sin(x - sp.pi), sp.sin(x)),
 }
 
 #: true controls: each must be PROVEN.
@@ -136,8 +214,6 @@ TRUE = {
     "cos 2t = 1 − 2 sin²t": lambda: qs.prove_equal(sp.cos(2 * t), 1 - 2 * sp.sin(t) ** 2),
     "(x² − y²)/(x − y) = x + y": lambda: qs.prove_equal((x**2 - y**2) / (x - y), x + y),
     "|v(φ, ψ)| = 1": lambda: qs.prove_equal(qs.norm_squared(v), 1),
-    "exp(θv) = cos θ + sin θ v": lambda: qs.prove_equal(
-        qs.exp(qs.pure([th * v.b, th * v.c, th * v.d])), qs.polar(th, v)),
     "|slerp(p, q; t)| = 1": lambda: qs.prove_equal(qs.norm_squared(qs.slerp(p, q, t)), 1, Q),
     "qˢ qᵗ = qˢ⁺ᵗ": lambda: qs.prove_equal(qs.power(q, s) * qs.power(q, t), qs.power(q, s + t), [qs.unit(q, "q")]),
     "log(exp(ρv)) = ρv on [0, π]": lambda: qs.prove_equal(
@@ -148,24 +224,52 @@ TRUE = {
     "|θ| = θ on [0, 1]": lambda: qs.prove_equal(sp.Abs(th), th, [qs.AngleRange(th, 0, 1)]),
     "(rp)⁻¹(rq) = p⁻¹q for unit r": lambda: qs.prove_equal(
         qs.conjugate(r * p) * (r * q), qs.conjugate(p) * q, [qs.unit(r, "r")]),
-    "|x|² = x²": lambda: qs.prove_equal(sp.Abs(x) ** 2, x**2),
+    "atan2(sin θ, cos θ) = θ on [0, 3] (3 < π by arb)": lambda: qs.prove_equal(
+        sp.atan2(sp.sin(th), sp.cos(th)), th, [qs.AngleRange(th, 0, 3)]),
+    "|sin θ| = sin θ on [0, 311/99] (311/99 < π)": lambda: qs.prove_equal(
+        sp.Abs(sp.sin(th)), sp.sin(th), [qs.AngleRange(th, 0, R(311, 99))]),
+    "F_uv = F_vu (F is C²)": lambda: qs.prove_equal(sp.Derivative(F(u, v_), u, v_), sp.Derivative(F(u, v_), v_, u)),
+    "sin(x + u)² + cos(x + u)² = 1 given u = 0": lambda: qs.prove_equal(
+        sp.sin(x + u) ** 2 + sp.cos(x + u) ** 2, 1, [qs.Constraint(u)]),
+    "x·sign(u + 1) = x given u = 0 (sign of an exact rational)": lambda: qs.prove_equal(
+        x * sp.sign(u + 1), x, [qs.Constraint(u)]),
+    "√12 = 2√3 and √(1/2) = √2/2, read exactly": lambda: qs.prove_equal(
+        sp.sqrt(x**2 + 11) * sp.sqrt(3), 6, [qs.Constraint(x - 1)]),
+    "cos(x + π/2) = −sin x (a shift law of the kernel)": lambda: qs.prove_equal(
+        sp.cos(x + u + sp.pi / 2), -sp.sin(x), [qs.Constraint(u)]),
+}
+
+#: claims sympy builds as 0 = 0 before any check: TRIVIAL, never PROVEN (nothing was checked).
+TRIVIAL = {
     "v·v′ = 0 from |v| = 1": lambda: qs.prove_zero(
         sum(fi * sp.diff(fi, t) for fi in [sp.Function(n, real=True)(t) for n in "uvw"]) * 0
         + sp.diff(sum(fi**2 for fi in [sp.Function(n, real=True)(t) for n in "uvw"]), t) / 2
         - sum(fi * sp.diff(fi, t) for fi in [sp.Function(n, real=True)(t) for n in "uvw"])),
+    "x = x": lambda: qs.prove_equal(x, x),
+    "|x|² = x² (sympy: Abs(x)**2 is x**2 for real x)": lambda: qs.prove_equal(sp.Abs(x) ** 2, x**2),
+    "exp(θv) = cos θ + sin θ v (sympy simplifies it as it builds)": lambda: qs.prove_equal(
+        qs.exp(qs.pure([th * v.b, th * v.c, th * v.d])), qs.polar(th, v)),
 }
 
 
+#: Claims that sympy builds as 0 in some processes only (the hash seed): TRIVIAL there, REFUTED elsewhere —
+#: never PROVEN.  Their line says only whether the verdict was PROVEN.
+BUILT_BY_THE_PROCESS = {"sin(acos(7823207/7823209)) = 0"}
+
+
 def verdict(name: str, make) -> str:
-    """One line: PROVEN / NOT PROVEN / REFUSED <type>, for comparing runs under different hash seeds."""
+    """One line: PROVEN / REFUTED / TRIVIAL / NOT PROVEN / REFUSED <type>, for comparing runs under
+    different hash seeds."""
     try:
         proof = make()
     except (ValueError, TypeError) as exc:
         return f"{name}: REFUSED {type(exc).__name__}"
-    return f"{name}: {'PROVEN' if proof.holds else 'NOT PROVEN'}"
+    if name in BUILT_BY_THE_PROCESS:
+        return f"{name}: {'PROVEN' if proof else 'not PROVEN'}"
+    return f"{name}: {proof.verdict}"
 
 
 if __name__ == "__main__":
-    for table in (FALSE, TRUE):
+    for table in (FALSE, TRUE, TRIVIAL):
         for name, make in table.items():
             print(verdict(name, make))

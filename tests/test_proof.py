@@ -29,7 +29,8 @@ class TestVerdicts:
         assert not proof.holds and proof.certificate is None
         assert proof.residual == 2 * x * y
         text = repr(proof)
-        assert text.startswith("NOT PROVEN: freshman's dream") and "first: 2·x·y" in text
+        assert text.startswith("REFUTED: freshman's dream") and "first: 2·x·y" in text
+        assert "counterexample: x = " in text and proof.verdict == "REFUTED"
         assert "reason: no certificate" in text
 
     def test_cleared_denominators_are_printed(self):

@@ -350,6 +350,19 @@ def _root(base: Any, q: int) -> Any:
             if e % q:
                 factors.append(("^", Atom("root", (p, 1, q)), e % q))
         return ("*", (("q", coeff), *factors)) if factors else ("q", coeff)
+    n, d = k
+    if d == _ONE_KEY and len(n) == 1:  # (c·Π aᵢ^eᵢ)^(1/q) = c^(1/q)·Π |aᵢ|^(eᵢ/q) for the factors aᵢ^eᵢ ≥ 0, q | eᵢ
+        ((mono, c),) = tuple(n)
+        out, rest = [], {}
+        for a, e in mono:
+            if e % q == 0 and is_real(a) and (e % 2 == 0 or is_nonneg(a)):
+                m = e // q
+                out.append(("^", a if m % 2 == 0 or is_nonneg(a) else function("Abs", [a]), m))
+            else:
+                rest[a] = e
+        if out and c > 0:
+            left = ("*", (("q", c), *[("^", a, e) for a, e in rest.items()]))
+            return ("*", (_root(left, q), *out))
     return Atom("root", ("b", 0, q), (k,))
 
 
@@ -437,6 +450,11 @@ def function(name: str, args: Sequence[Any]) -> Any:
             if x == 0:
                 return ("*", (("q", Fraction(1 if y > 0 else -1, 2)), _PI))
             return ("+", (function("atan", [("q", y / x)]), ("*", (("q", Fraction(1 if y >= 0 else -1)), _PI))))
+    if name in ("sign", "floor", "ceiling") and len(args) == 1:
+        r = _is_rational_key(key(args[0]))
+        if r is not None:
+            return ("q", Fraction((r > 0) - (r < 0)) if name == "sign" else Fraction(
+                r.numerator // r.denominator if name == "floor" else -(-r.numerator // r.denominator)))
     if name in ("exp", "log") and len(args) == 1:
         r = _is_rational_key(key(args[0]))
         if (name, r) in (("exp", 0), ("log", 1)):
@@ -610,6 +628,8 @@ def _rebuild(a: Atom, args: list) -> Any:
 def substitute(t: Any, old: Any, new: Any) -> Any:
     """Replace every occurrence of ``old`` (exact equality) in ``t`` outside opaque atoms by ``new``."""
     ko = key(old)
+    ko_neg = key(("*", (("q", Fraction(-1)), old)))  # −old → −new (the kernel's parity rules may flip signs)
+    new_neg = ("*", (("q", Fraction(-1)), new))
     atom_old = old if isinstance(old, Atom) else None
     found: dict = {}
     _atoms_of(old, found)
@@ -629,12 +649,17 @@ def substitute(t: Any, old: Any, new: Any) -> Any:
     def go(u: Any) -> Any:
         if u in memo:
             return memo[u]
+        hit_neg = False
         if atom_old is not None:
             hit = u == atom_old
         else:
             hit = not isinstance(u, Atom) and u[0] != "q" and atoms(u) == old_atoms and key(u) == ko
+            hit_neg = not hit and not isinstance(u, Atom) and u[0] != "q" and atoms(u) == old_atoms and \
+                key(u) == ko_neg
         if hit:
             r = new
+        elif hit_neg:
+            r = new_neg
         elif isinstance(u, Atom):
             r = _rebuild(u, [go(x) for x in _atom_args(u)]) if u.kind in _TRANSPARENT and u.args else u
         elif u[0] == "q":
@@ -1152,9 +1177,12 @@ def _check_rewrite(ctx: _Context, rw: Rewrite, old: Any, new: Any, out: list) ->
 
 
 def _same_fraction(a: Any, b: Any) -> bool:
+    """a = b as fractions over the atoms (fmpq_mpoly), or else with roots of primes reduced (canonical keys)."""
     R = Ring([a, b])
     (n1, d1), (n2, d2) = R.fraction(a), R.fraction(b)
-    return n1 * d2 - n2 * d1 == R.zero
+    if n1 * d2 - n2 * d1 == R.zero:
+        return True
+    return _is_rational_key(key(("+", (a, ("*", (("q", Fraction(-1)), b)))))) == 0
 
 
 def _check_dismissal(ctx: _Context, c: Condition, d: Any, printed: list, out: list) -> None:
@@ -1240,6 +1268,31 @@ def _nonzero_key(d: Any) -> tuple:
     raise CertificateError("a condition nested too deeply")
 
 
+_FACTORS: dict = {}
+
+
+def _factor_keys(d: Any) -> frozenset:
+    """The irreducible factors (over ℚ, FLINT) of the numerator of the plainest form of ``d``, as keys
+    independent of any ring: ``d ≠ 0`` exactly where every one of them is ≠ 0 (and its own denominators, which
+    are conditions of their own, are)."""
+    if d in _FACTORS:
+        return _FACTORS[d]
+    if len(_FACTORS) > 50000:
+        _FACTORS.clear()
+    plain = _from_key(_nonzero_key(d))
+    R = Ring([plain])
+    n = R.fraction(plain)[0]
+    out = set()
+    if not n.is_constant():
+        for f, _ in n.factor()[1]:
+            terms = {frozenset((R.atoms[i], e) for i, e in enumerate(m) if e): Fraction(int(c.p), int(c.q))
+                     for m, c in f.to_dict().items()}
+            lead = terms[min(terms, key=_mono_label)]
+            out.add(frozenset((m, c / lead) for m, c in terms.items()))
+    _FACTORS[d] = frozenset(out)
+    return _FACTORS[d]
+
+
 def _proportional(p: Any, q: Any) -> bool:
     if p.is_zero() or q.is_zero():
         return p.is_zero() and q.is_zero()
@@ -1268,23 +1321,29 @@ def _check(cert: Certificate) -> list:
         claim = ctx.pub(comp.claim, "the claim")
         cur = claim
         needed += denominators(cur)
+        # a denominator of the rewritten form that is the image of an earlier one has its value there
+        # (every rule replaces a term by one of equal value under the assumptions): it needs no new condition
+        tracked = list(denominators(cur))
         for rw in tuple(comp.rewrites):
             if type(rw) is not Rewrite:
                 raise CertificateError(f"not a Rewrite: {rw!r}")
             old, new = ctx.pub(rw.old, "a rewrite"), ctx.pub(rw.new, "a rewrite")
             nxt = substitute(cur, old, new)
-            if nxt == cur and key(old) == key(new):
-                continue  # the same term on the kernel's terms: nothing to check
             if nxt == cur:
-                raise CertificateError(f"rewrite {rw.old} → {rw.new}: {rw.old} does not occur (outside opaque nodes)")
+                continue  # it does not occur outside opaque nodes (or old = new exactly): nothing changes
             start = len(found)
             _check_rewrite(ctx, rw, old, new, found)
             for i in range(start, len(found)):
                 found[i] = (f"component {j}: rewrite {rw.old} → {rw.new}", *found[i])
+            tracked = [substitute(d, old, new) for d in tracked]
+            covered = set().union(*(_factor_keys(d) for d in tracked))
+            fresh = [d for d in denominators(nxt) if not _factor_keys(d) <= covered]
+            needed += fresh
+            tracked += fresh
             cur = nxt
-            needed += denominators(cur)
         result = ctx.pub(comp.result, "a result")
-        needed += denominators(result)
+        covered = set().union(*(_factor_keys(d) for d in tracked))
+        needed += [d for d in denominators(result) if not _factor_keys(d) <= covered]
         if not _same_fraction(cur, result):
             raise CertificateError(f"the rewrites do not give the stated result {comp.result}")
         combo = ctx.combination(comp.cofactors, f"component {j}")
@@ -1303,8 +1362,8 @@ def _check(cert: Certificate) -> list:
             raise CertificateError(f"not a Condition: {c!r}")
         conds.append((c, ctx.pub(c.expr, "a condition")))
     needed = [d for d in needed if not (_closed(d) and sign(d) in (1, -1))]  # nonzero constants
-    keys = {_nonzero_key(d) for _, d in conds}
-    missing = [d for d in needed if _nonzero_key(d) not in keys]
+    known = set().union(*(_factor_keys(d) for _, d in conds))
+    missing = [d for d in needed if not _factor_keys(d) <= known]
     if missing:
         raise CertificateError(f"denominator(s) not among the conditions: {[_text(d) for d in missing[:3]]}")
     printed = [d for c, d in conds if c.dismissal is None]
@@ -1444,12 +1503,15 @@ def is_polynomial(e: Any) -> bool:
 
 
 def value_text(t: Any, digits: int = 12) -> str:
-    """A closed term as an arb ball's midpoint with a bound, e.g. ``0.5 (± 1e-15)``."""
+    """A closed term's value: exact if rational, else ``≈`` its first ``digits`` significant digits (arb)."""
+    r = _is_rational_key(key(t))
+    if r is not None:
+        return str(r)
     saved = flint.ctx.prec
     try:
         flint.ctx.prec = 128
         v = _ev(t)
-        return v.str(digits, radius=False) + f" (|error| < 1e-{digits})"
+        return "≈ " + v.str(digits, radius=False)
     except (_Undecided, ZeroDivisionError, ValueError):
         return _text(t)
     finally:

@@ -68,10 +68,32 @@ class Proof:
     reason: str | None = None
     _accepted: object = field(default=None, repr=False, compare=False)
     _claimed: tuple = field(default=(), repr=False, compare=False)
+    #: ``PROVEN``, ``REFUTED``, ``TRIVIAL`` or ``NOT PROVEN`` (see :attr:`verdict`).
+    status: str = "NOT PROVEN"
+    #: For REFUTED: ``((variable, value), …)``, the component index and the two sides' values (text).
+    counterexample: tuple = ()
 
     @property
     def holds(self) -> bool:
         return self.certificate is not None and self._accepted is self.certificate
+
+    @property
+    def verdict(self) -> str:
+        """``PROVEN`` (the kernel checked a certificate), ``REFUTED`` (a counterexample point, checked by the
+        kernel with rigorous intervals), ``TRIVIAL`` (sympy built every component as 0 before any check:
+        nothing was checked, not counted as proven) or ``NOT PROVEN`` (undecided)."""
+        return "PROVEN" if self.holds else self.status if self.status != "PROVEN" else "NOT PROVEN"
+
+    def to_coq(self) -> str:
+        """The certificate's ring identities as a Coq file (``coqc`` checks them with ``ring``).
+
+        See :mod:`quatsym.verify.coq` for what it states and what stays checked by the Python kernel alone.
+        """
+        from .coq import certificate_to_coq
+
+        if not self.holds or self.certificate is None:
+            raise CertificateError(f"no certificate to export: the claim is {self.verdict}")
+        return certificate_to_coq(self.certificate, self.claim)
 
     def check(self) -> bool:
         """Re-run the kernel on the certificate: True, or :class:`~quatsym.verify.kernel.CertificateError`."""
@@ -102,7 +124,7 @@ class Proof:
         return f"{first} = 0" if len(parts) == 1 else f"{len(parts)} components, the first {first} = 0"
 
     def __repr__(self) -> str:
-        status = "PROVEN" if self.holds else "NOT PROVEN"
+        status = self.verdict
         given = [g.text for g in self.given] + [f"{d} (declared)" for d in self.declared]
         lines = [f"{status}: {self.claim}", f"  claim: {self._claim_text()}",
                  f"  assumptions: {'; '.join(given) or 'none'}"]
@@ -115,11 +137,18 @@ class Proof:
             if dismissed:
                 parts.append(f"{dismissed} denominator(s) nonzero by the assumptions")
             lines.append(f"  certificate checked by the kernel: {', '.join(parts)}")
-            if all(c.claim == 0 for c in cert.components):
-                lines.append("  note: sympy had already reduced every component to 0 as it built the claim; "
-                             "nothing was left to check")
-        else:
+        elif status == "TRIVIAL":
+            lines.append("  note: sympy reduced every component to 0 as it built the claim, before any check: "
+                         "nothing was checked (not counted as proven; state the claim so that sympy keeps it, "
+                         "or witness it)")
+        elif status == "REFUTED":
+            point, j, lhs, rhs = self.counterexample
             lines.append(f"  reason: {self.reason}")
+            lines.append("  counterexample: " + ", ".join(f"{a} = {text(v)}" for a, v in point))
+            lines.append(f"  component {j}: left side = {lhs}, right side = {rhs}")
+        if status not in ("PROVEN", "TRIVIAL"):
+            if status != "REFUTED":
+                lines.append(f"  reason: {self.reason}")
             left = [r for r in self.residuals if r != 0]
             if left:
                 lines.append(f"  nonzero residual components: {len(left)} of {len(self.residuals)}")
@@ -173,7 +202,7 @@ def _structure(x: Any) -> Any:
         return "quaternion"
     if isinstance(x, sympy.MatrixBase):
         return ("matrix", *x.shape)
-    if isinstance(x, np.ndarray):
+    if isinstance(x, (np.ndarray, sympy.NDimArray)):  # numpy object arrays and sympy Arrays: their exact shape
         return ("array", *x.shape)
     if isinstance(x, (list, tuple)):
         return [_structure(e) for e in x]
@@ -218,36 +247,58 @@ def _refuse_unsupported(e: Any) -> None:
     raise ValueError(f"prove_zero: {why}")
 
 
-def _declared(exprs: Iterable[Any]) -> tuple:
-    """Declared assumptions of the symbols and undefined functions in ``exprs`` that sympy may use
-    (signs, integrality …), as text: ``r > 0``, ``n even``, ``f(t) > 0``, ``w ∈ ℂ`` (not declared real)."""
+def _names(exprs: Iterable[Any]) -> list:
     from sympy.core.function import AppliedUndef
 
     names: set = set()
     for e in exprs:
         e = sympy.sympify(e)
         names |= e.free_symbols | e.atoms(AppliedUndef)
+    return sorted(names, key=sympy.default_sort_key)
+
+
+def _refuse_assumptions(exprs: Iterable[Any]) -> None:
+    """ValueError naming a declared assumption the kernel does not understand (polar, extended_*, zero …)."""
+    from .kernel import refused_assumption
+
+    for s in _names(exprs):
+        why = refused_assumption(s)
+        if why:
+            raise ValueError(f"prove_zero: {why} (refused: the proof could not state what it uses)")
+
+
+def _declared(exprs: Iterable[Any]) -> tuple:
+    """Every declared assumption of the symbols and undefined functions in ``exprs`` that the kernel may use,
+    as text: ``r > 0``, ``n even``, ``f(t) > 0``, ``w ∈ ℂ`` (not declared real), and ``f is C²`` when a
+    mixed partial derivative is read with its variables sorted."""
+    from .kernel import declared_facts
+
     out = []
-    for s in sorted(names, key=sympy.default_sort_key):
-        facts = []
-        if s.is_positive:
-            facts.append(f"{s} > 0")
-        elif s.is_negative:
-            facts.append(f"{s} < 0")
-        elif s.is_nonnegative:
-            facts.append(f"{s} ≥ 0")
-        elif s.is_nonpositive:
-            facts.append(f"{s} ≤ 0")
-        elif s.is_nonzero and s.is_real:
-            facts.append(f"{s} ≠ 0")
-        for fact in ("prime", "even", "odd", "integer", "rational", "irrational", "imaginary"):
-            if getattr(s, f"is_{fact}"):
-                facts.append(f"{s} {fact}" if fact != "integer" else f"{s} ∈ ℤ")
-                if fact in ("prime", "even", "odd", "integer"):
-                    break
-        if not s.is_real and not s.is_imaginary:
-            facts.append(f"{s} ∈ ℂ")
-        out += facts
+    exprs = [sympy.sympify(e) for e in exprs]
+    for s in _names(exprs):
+        facts = declared_facts(s)
+        shown = []
+        for fact, t in (("positive", "{} > 0"), ("negative", "{} < 0"), ("nonnegative", "{} ≥ 0"),
+                        ("nonpositive", "{} ≤ 0")):
+            if fact in facts:
+                shown.append(t.format(s))
+                break
+        else:
+            if "nonzero" in facts:
+                shown.append(f"{s} ≠ 0")
+        for fact, t in (("even", "{} even"), ("odd", "{} odd"), ("integer", "{} ∈ ℤ"), ("rational", "{} ∈ ℚ")):
+            if fact in facts:
+                shown.append(t.format(s))
+                break
+        if "real" not in facts:
+            shown.append(f"{s} ∈ ℂ")
+        elif not shown and isinstance(s, sympy.Symbol) is False:
+            pass
+        out += shown
+    mixed = sorted({str(d.expr.func) for e in exprs for d in e.atoms(sympy.Derivative)
+                    if isinstance(d.expr, sympy.core.function.AppliedUndef)
+                    and len({v for v, _ in d.variable_count}) > 1}, key=str)
+    out += [f"{f} is C² (mixed partial derivatives commute)" for f in mixed]
     return tuple(out)
 
 
@@ -256,7 +307,7 @@ _POINTS: dict = {}
 
 
 def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, claim: str | None = None,
-               _stated: Sequence[Any] = ()) -> Proof:
+               _stated: Sequence[Any] = (), _sides: tuple = ()) -> Proof:
     """Prove ``expr ≡ 0`` (every component) under the assumptions ``given``.
 
     Parameters
@@ -315,6 +366,7 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
     refuse_floats(parts, "the claim")
     for e in parts + constraints:
         _refuse_unsupported(e)
+    _refuse_assumptions(parts + constraints + [r.symbol for r in ranges] + list(_stated))
     label = claim or "expression ≡ 0"
     search = Search(constraints, ranges)
     key = (tuple(constraints), tuple(ranges))
@@ -324,12 +376,23 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
         shown = "; ".join(g.text for g in given)
         raise ValueError(f"assumptions could not be shown satisfiable: no exact real point found for {shown}")
     declared = _declared(parts + constraints + list(_stated))
+    shape = _shape_of(expr)
+    if all(e is sympy.S.Zero for e in parts):
+        return Proof(label, given, list(parts), shape, declared=declared, _claimed=tuple(parts), status="TRIVIAL",
+                     reason="sympy built every component as 0: nothing was checked")
     outcomes = [search.component(e) for e in parts]
     residuals = [o.residual if o.residual is not None else o.result for o in outcomes]
-    shape = _shape_of(expr)
+    sides = _sides if _sides else (parts, [sympy.S.Zero] * len(parts))
     if not all(o.proven for o in outcomes):
+        refuted = _refute(search, parts, sides)
+        if refuted is not None:
+            return Proof(label, given, residuals, shape, declared=declared, _claimed=tuple(parts), status="REFUTED",
+                         counterexample=refuted, reason="a counterexample: the assumptions hold at this exact point "
+                         "and the two sides differ (checked by the kernel with rigorous intervals)")
         return Proof(label, given, residuals, shape, declared=declared, _claimed=tuple(parts),
-                     reason="no certificate: the reduced numerator is not in the ideal of the assumptions")
+                     reason="undecided: no certificate (the reduced numerator is not in the ideal of the "
+                            "assumptions) and no counterexample found; corroborate it numerically with "
+                            "quatsym.verify.witness")
     conditions = search.conditions(outcomes)
     kept = [c for c in conditions if c.dismissal is None]
     kept_exprs = tuple(c.expr for c in kept)
@@ -355,10 +418,59 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
     try:
         check(cert)
     except CertificateError as exc:
+        refuted = _refute(search, parts, sides)
+        if refuted is not None:
+            return Proof(label, given, residuals, shape, declared=declared, _claimed=tuple(parts), status="REFUTED",
+                         counterexample=refuted, reason="a counterexample: the assumptions hold at this exact point "
+                         "and the two sides differ (checked by the kernel with rigorous intervals)")
         return Proof(label, given, residuals, shape, conditions=kept_exprs, declared=declared, _claimed=tuple(parts),
-                     reason=f"the kernel rejected the search's certificate: {exc}")
-    return Proof(label, given, [sympy.S.Zero] * len(parts), shape, cert, kept_exprs, declared, None, cert,
-                 tuple(parts))
+                     reason=f"undecided: the kernel rejected the search's certificate ({exc}) and no counterexample "
+                            f"was found; corroborate it numerically with quatsym.verify.witness")
+    proof = Proof(label, given, [sympy.S.Zero] * len(parts), shape, cert, kept_exprs, declared, None, cert,
+                  tuple(parts), status="PROVEN")
+    _export(proof)
+    return proof
+
+
+#: Set to a directory: every PROVEN verdict writes its Coq file there (tests/test_proof.py compiles them).
+COQ_DIR_VARIABLE = "QUATSYM_COQ_DIR"
+
+
+def _export(proof: Proof) -> None:
+    import hashlib
+    import os
+    from pathlib import Path
+
+    where = os.environ.get(COQ_DIR_VARIABLE)
+    if not where:
+        return
+    text_v = proof.to_coq()
+    name = "claim_" + hashlib.sha256(text_v.encode()).hexdigest()[:16] + ".v"
+    Path(where).mkdir(parents=True, exist_ok=True)
+    (Path(where) / name).write_text(text_v, encoding="utf-8")
+
+
+def _refute(search: Search, parts: Sequence[Any], sides: tuple, tries: int = 3) -> tuple | None:
+    """A counterexample: an exact point of the assumptions where some component's sides differ, as decided by
+    the kernel (:func:`~quatsym.verify.kernel.check_counterexample`); None if none is found."""
+    from .kernel import check_counterexample, value_text
+
+    seen: set = set()
+    for k in range(tries):
+        point = search.point(extra=list(parts), attempts=8, skip=8 * k)
+        if point is None or point in seen:
+            continue
+        seen.add(point)
+        cert = Certificate(tuple(search.constraints), tuple(search.ranges), (), (), point)
+        for j, (lhs, rhs) in enumerate(zip(*sides, strict=True)):
+            if parts[j] is sympy.S.Zero:
+                continue
+            try:
+                a, b = check_counterexample(cert, lhs, rhs)
+            except CertificateError:
+                continue
+            return (point, j, value_text(a), value_text(b))
+    return None
 
 
 def _point_with(search: Search, key: tuple, kept: list) -> tuple | None:
@@ -431,7 +543,7 @@ def prove_equal(lhs: Any, rhs: Any, given: Iterable[Constraint | AngleRange] = (
         diff = sympy.Matrix(*lhs.shape, diff)
     elif len(diff) == 1 and s1 == "scalar":
         diff = diff[0]
-    return prove_zero(diff, given, claim=claim or "lhs ≡ rhs", _stated=a + b)
+    return prove_zero(diff, given, claim=claim or "lhs ≡ rhs", _stated=a + b, _sides=(a, b))
 
 
 __all__ += ["condition_text", "equation_text"]

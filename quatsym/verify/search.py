@@ -411,7 +411,7 @@ class Search:
 
     def component(self, e: sympy.Expr) -> Outcome:
         """Search a certificate of ``e = 0``."""
-        out = Outcome(claim=e, rewrites=[], result=e, trees=[e])
+        out = Outcome(claim=e, rewrites=[], result=_sorted_partials(e), trees=[e])
         self._range_rewrites(out)
         for _ in range(4):
             changed = self._normalize_arguments(out)
@@ -514,7 +514,7 @@ class Search:
     # ---- a point where the assumptions hold --------------------------------
 
     def point(self, conditions: Sequence[Condition] = (), extra: Iterable[Any] = (),
-              attempts: int = 48) -> tuple | None:
+              attempts: int = 48, skip: int = 0) -> tuple | None:
         """Exact values for the variables of the assumptions (and ``conditions``) satisfying them, or None."""
         from .kernel import Certificate, CertificateError, check_point
 
@@ -523,7 +523,7 @@ class Search:
         variables = _variables(exprs)
         trig = _trig_variables(exprs)
         ranged = {r.symbol: r for r in self.ranges}
-        for seed in range(attempts):
+        for seed in range(skip, skip + attempts):
             rng = random.Random(seed)
             sparsity = (0.0, 0.4, 0.7)[seed % 3]  # zeros satisfy many constraints at once
             assign = _attempt(self.constraints, variables, trig, ranged, rng, sparsity)
@@ -537,6 +537,19 @@ class Search:
                 continue
             return cert.point
         return None
+
+
+def _sorted_partials(e: Any) -> Any:
+    """``e`` with the variables of each derivative of an undefined function in the order of its arguments
+    (the kernel reads mixed partials that way: it assumes they commute, and the verdict says so)."""
+    swap = {}
+    for d in e.atoms(sympy.Derivative):
+        f = d.expr
+        if isinstance(f, AppliedUndef) and all(v in f.args for v, _ in d.variable_count):
+            order = sorted(d.variable_count, key=lambda vc: f.args.index(vc[0]))
+            if list(order) != list(d.variable_count):
+                swap[d] = sympy.Derivative(f, *order)
+    return e.xreplace(swap) if swap else e
 
 
 # --------------------------------------------------------------------------
