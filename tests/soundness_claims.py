@@ -193,7 +193,8 @@ FALSE = {
     "4-vector (numpy) = 2×2 sympy.Array": lambda: qs.prove_equal(
         np.array([a, b, c, d], dtype=object), sp.Array([[a, b], [c, d]])),
     "row = column (sympy.Array)": lambda: qs.prove_equal(sp.Array([[a, b]]), sp.Array([[a], [b]])),
-    "row = column (numpy)": lambda: qs.prove_equal(np.array([[a, b]], dtype=object), np.array([[a], [b]], dtype=object)),
+    "row = column (numpy)": lambda: qs.prove_equal(
+        np.array([[a, b]], dtype=object), np.array([[a], [b]], dtype=object)),
     "Quaternion = sympy.Array of 4": lambda: qs.prove_equal(Quaternion(a, b, c, d), sp.Array([a, b, c, d])),
     "2×2 Matrix = 2×2 numpy array of other entries": lambda: qs.prove_equal(
         sp.Matrix([[a, b], [c, d]]), np.array([[a, c], [b, d]], dtype=object)),

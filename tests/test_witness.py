@@ -19,7 +19,7 @@ class TestTolerance:
         w = qs.witness(sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1, {t: qs.Uniform(-5, 5)}, n=500, seed=1)
         assert w.holds and w.n == 500 and w.n_special == 3 and w.max_error < 1e-14
         assert repr(w).startswith("WITNESSED") and "503 samples (500 random), seed 1" in repr(w)
-        assert "tolerance 1e-12·scale + 1e-13, scale = Σ|terms|" in repr(w)
+        assert "tolerance 1e-12·scale + 1e-13, scale = Σ|terms| ≤ 1e11·max(1, |value|)" in repr(w)
 
     def test_a_small_absolute_error_at_scale_one_fails(self):
         w = qs.witness(sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1 + sp.Float(5e-10), {t: qs.Uniform(-1, 1)})
@@ -32,6 +32,19 @@ class TestTolerance:
     def test_cancellation_of_large_terms_is_allowed_its_rounding(self):
         w = qs.witness((t + 1) ** 2 - t**2 - 2 * t - 1, {t: qs.Uniform(1e6, 1e7)})
         assert w.holds and w.max_error > 1e-6  # an absolute 1e-9 would have failed this true identity
+
+    def test_exactly_cancelling_huge_terms_do_not_inflate_the_tolerance(self):
+        # 10²⁰·(sin² + cos² − 1) + 5 is identically 5: Σ|terms| ≈ 2·10²⁰ would allow 2·10⁸
+        w = qs.witness(10**20 * (sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1) + 5, {t: qs.Uniform(-3, 3)})
+        assert not w.holds and repr(w).startswith("FAILED")
+        w = qs.witness(sp.Integer(10) ** 15 * (t + 1) - 10**15 * t - 10**15 + sp.Rational(1, 2), {t: qs.Uniform(0, 1)})
+        assert not w.holds  # identically 1/2 (sympy keeps it as 1/2)
+
+    def test_a_callable_must_return_one_value_per_sample(self):
+        with pytest.raises(TypeError, match="one value per sample"):
+            qs.witness(lambda a: np.zeros((len(a), 0)), {"a": qs.Uniform(0, 1)})
+        with pytest.raises(TypeError, match="one value per sample"):
+            qs.witness(lambda a: np.zeros(3), {"a": qs.Uniform(0, 1)})
 
     def test_false_identity_fails(self):
         w = qs.witness(sp.sin(t) - t, {t: qs.Uniform(-1, 1)})

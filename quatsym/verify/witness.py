@@ -11,7 +11,11 @@ with a tolerance relative to the size of the terms it came from:
 where ``scale`` is Σ|terms| — the expression with every sum replaced by the sum
 of the absolute values of its terms, evaluated at the sample — so cancellation
 between large terms is allowed the rounding error it really has, and an error
-of 5·10⁻¹⁰ on terms of size 1 is not.  A callable's scale is 1 unless
+of 5·10⁻¹⁰ on terms of size 1 is not; but never more than
+``SCALE_CAP · max(1, |value|)`` (10¹¹ times the evaluated sum, floored at 1), so
+terms that cancel exactly (10²⁰·(sin²x + cos²x − 1) + 5) cannot inflate the
+tolerance until a claim that is identically 5 passes: with the default rtol, a
+value above 0.1 at some sample always fails.  A callable's scale is 1 unless
 ``scale=`` gives another callable.  Non-finite values, complex values and a
 callable that does not return one value per sample fail (with their count) or
 raise ``TypeError``.  A witness is evidence, never proof.
@@ -45,6 +49,8 @@ __all__ = [
     "WITNESS_TOLERANCE",
 ]
 
+#: The scale Σ|terms| is capped at this multiple of max(1, |value|) (the evaluated sum, floored at 1).
+SCALE_CAP = 1e11
 #: Relative tolerance of :func:`witness`: about 4500 units in the last place of the terms' size.
 WITNESS_RTOL = 1e-12
 #: Absolute floor of the tolerance of :func:`witness`.
@@ -278,7 +284,7 @@ def _rows(sampler: Sampler, drawn: Any, n: int) -> np.ndarray:
 
 def _as_values(out: Any, total: int, what: str) -> np.ndarray:
     values = np.asarray(out)
-    if values.ndim == 0 or values.shape[0] != total:
+    if values.ndim == 0 or values.shape[0] != total or values.size == 0:
         raise TypeError(
             f"{what} must return one value per sample, an array of shape ({total}, ...), "
             f"but returned shape {values.shape}"
@@ -341,7 +347,7 @@ def witness(
     >>> witness(sympy.sin(t)**2 + sympy.cos(t)**2 - 1, {t: Uniform(-10, 10)}, claim='sin² + cos² = 1')
     WITNESSED: sin² + cos² = 1
       1003 samples (1000 random), seed 0: t ~ uniform in [-10, 10] (+3 special points)
-      max error 2.2e-16; tolerance 1e-12·scale + 1e-13, scale = Σ|terms|
+      max error 2.2e-16; tolerance 1e-12·scale + 1e-13, scale = Σ|terms| ≤ 1e11·max(1, |value|)
     >>> bool(witness(sympy.sin(t) - t, {t: Uniform(-1, 1)}))
     False
     >>> bool(witness((t + 1)**2 - t**2 - 2*t - 1, {t: Uniform(1e6, 1e7)}))  # cancellation of terms ~1e14
@@ -384,9 +390,12 @@ def witness(
             out = f(*cols)
         out = np.array([np.broadcast_to(np.asarray(v, dtype=complex), (total,)) for v in out]).T
         values, scales = out[:, : len(parts)], np.abs(out[:, len(parts):])
-        rule = "Σ|terms|"
+        rule = "Σ|terms| ≤ 1e11·max(1, |value|)"
     if scales.shape[1] not in (1, values.shape[1]):
         scales = np.max(scales, axis=1, keepdims=True)
+    if rule.startswith("Σ"):  # exact cancellation of huge terms cannot inflate it past SCALE_CAP·max(1, |value|)
+        with np.errstate(all="ignore"):
+            scales = np.minimum(scales, SCALE_CAP * np.maximum(1.0, np.abs(values)))
     with np.errstate(all="ignore"):
         finite = np.all(np.isfinite(values), axis=1) & np.all(np.isfinite(scales), axis=1)
         err = np.abs(values.real) if not np.iscomplexobj(values) else np.abs(values)
