@@ -31,7 +31,7 @@ class TestVerdicts:
         text = repr(proof)
         assert text.startswith("REFUTED: freshman's dream") and "first: 2·x·y" in text
         assert "counterexample: x = " in text and proof.verdict == "REFUTED"
-        assert "reason: no certificate" in text
+        assert "reason: a counterexample" in text
 
     def test_cleared_denominators_are_printed(self):
         proof = qs.prove_equal((x**2 - y**2) / (x - y), x + y)
@@ -117,7 +117,9 @@ class TestVerdicts:
         assert isinstance(qs.prove_zero(p * q - q * p).residual, Quaternion)
         res = qs.prove_zero(sp.Matrix([[x - x, y], [0, 0]])).residual
         assert isinstance(res, sp.Matrix) and res.shape == (2, 2)
-        assert qs.prove_zero(sp.Array([x - x, 0])) and not qs.prove_zero(np.array([x, 0], dtype=object))
+        assert qs.prove_zero(sp.Array([x - x, 0])).verdict == "TRIVIAL"
+        assert qs.prove_zero(sp.Array([(x + 1) ** 2 - x**2 - 2 * x - 1, 0]))
+        assert not qs.prove_zero(np.array([x, 0], dtype=object))
 
     def test_the_kernel_rechecks(self):
         proof = qs.prove_equal(p * qs.conjugate(p), Quaternion(1, 0, 0, 0), [qs.unit(p, "p")])
@@ -179,7 +181,16 @@ class TestRefusals:
             qs.prove_equal([x, y], [x])
         with pytest.raises(TypeError, match="different shapes"):
             qs.prove_equal(Quaternion(x, 0, 0, 0), x)
-        assert qs.prove_equal([x, y], [x, y])
+        # identical sides are built as 0 = 0 by sympy: TRIVIAL, not PROVEN; different kinds are refused
+        assert qs.prove_equal([x, y], [x, y]).verdict == "TRIVIAL"
+        assert qs.prove_equal([x + y, y], [y + x, y]).verdict == "TRIVIAL"
+        assert qs.prove_equal([(x + 1) ** 2, y], [x**2 + 2 * x + 1, y])
+        with pytest.raises(TypeError, match="different shapes"):
+            qs.prove_equal(sp.Array([x, y]), sp.Matrix([x, y]))
+        with pytest.raises(TypeError, match="different shapes"):
+            qs.prove_equal(np.array([[x, y]], dtype=object), np.array([[x], [y]], dtype=object))
+        with pytest.raises(TypeError, match="different shapes"):
+            qs.prove_equal(sp.Array([[x, y]]), sp.Array([[x], [y]]))
 
     def test_hidden_norm(self):
         a, b, c, d = sp.symbols("a b c d", real=True)
@@ -197,7 +208,9 @@ class TestRefusals:
             qs.prove_zero(sp.Matrix(0, 1, []))
 
 
-def test_a_claim_that_sympy_already_reduced_to_zero_says_so():
-    text = repr(qs.prove_equal(sp.sin(t), sp.sin(t)))
-    assert "nothing was left to check" in text
-    assert "nothing was left" not in repr(qs.prove_equal(sp.sin(2 * t), 2 * sp.sin(t) * sp.cos(t)))
+def test_a_claim_that_sympy_already_reduced_to_zero_is_trivial_not_proven():
+    proof = qs.prove_equal(sp.sin(t), sp.sin(t))
+    assert proof.verdict == "TRIVIAL" and not proof and repr(proof).startswith("TRIVIAL: ")
+    assert "nothing was checked" in repr(proof)
+    proof = qs.prove_equal(sp.sin(2 * t), 2 * sp.sin(t) * sp.cos(t))
+    assert proof.verdict == "PROVEN" and "nothing was checked" not in repr(proof)

@@ -290,8 +290,20 @@ def _pfrac(t: Any, memo: dict) -> tuple[dict, dict]:
     return r
 
 
+_KEYS: dict = {}
+
+
 def key(t: Any) -> tuple:
     """The canonical key of a term: (numerator, denominator) with the denominator's first term 1."""
+    if t in _KEYS:
+        return _KEYS[t]
+    if len(_KEYS) > 200000:
+        _KEYS.clear()
+    _KEYS[t] = k = _key(t)
+    return k
+
+
+def _key(t: Any) -> tuple:
     n, d = _pfrac(t, {})
     if not d:
         raise CertificateError("division by 0")
@@ -525,10 +537,11 @@ def declared_facts(s: Any) -> frozenset:
                             "even", "odd", "rational"})
 
 
-def read(e: Any, alias: dict | None = None) -> Any:
-    """A sympy expression as a kernel term, reading its tree only (CertificateError if it cannot)."""
+def read(e: Any, alias: dict | None = None, forbid: Any = ()) -> Any:
+    """A sympy expression as a kernel term, reading its tree only (CertificateError if it cannot);
+    ``alias`` maps stand-in symbols to terms, ``forbid`` lists symbols that must not occur."""
     memo: dict = {}
-    return _read(e, alias or {}, memo)
+    return _read(e, alias or {forbidden: None for forbidden in forbid}, memo)
 
 
 def _read(e: Any, alias: dict, memo: dict) -> Any:
@@ -558,6 +571,8 @@ def _read1(e: Any, alias: dict, memo: dict) -> Any:
         raise CertificateError(f"{e} is not an exact finite number (a Float, oo, zoo or nan)")
     if isinstance(e, sympy.Symbol):
         if e in alias:
+            if alias[e] is None:
+                raise CertificateError(f"the stand-in {e} of the atom table occurs outside numerators and cofactors")
             return alias[e]
         why = refused_assumption(e)
         if why:
@@ -625,6 +640,37 @@ def _rebuild(a: Atom, args: list) -> Any:
     return _root(args[0], a.head[2])
 
 
+_P = (1 << 61) - 1  # a prime: fingerprints of terms are their values mod P at pseudo-random atom values
+
+
+def _fingerprint(t: Any, memo: dict) -> int | None:
+    """The value of ``t`` mod P with each atom a value derived from its label (None: a division by 0 mod P).
+    Different fingerprints mean different fractions (used only to skip comparisons, never to accept one)."""
+    if isinstance(t, Atom):
+        import hashlib
+
+        return int.from_bytes(hashlib.sha256(t.label.encode()).digest()[:8], "big") % _P
+    hit = memo.get(id(t))
+    if hit is not None and hit[0] is t:  # the term is kept alive with its value: ids are not reused
+        return hit[1]
+    r: int | None
+    if t[0] == "q":
+        r = t[1].numerator * pow(t[1].denominator, -1, _P) % _P
+    elif t[0] == "^":
+        b = _fingerprint(t[1], memo)
+        r = None if b is None or (b == 0 and t[2] < 0) else pow(b, t[2], _P)
+    else:
+        vals = [_fingerprint(x, memo) for x in t[1]]
+        if any(v is None for v in vals):
+            r = None
+        else:
+            r = 0 if t[0] == "+" else 1
+            for v in vals:
+                r = (r + v) % _P if t[0] == "+" else (r * v) % _P  # type: ignore[operator]
+    memo[id(t)] = (t, r)
+    return r
+
+
 def substitute(t: Any, old: Any, new: Any) -> Any:
     """Replace every occurrence of ``old`` (exact equality) in ``t`` outside opaque atoms by ``new``."""
     ko = key(old)
@@ -636,6 +682,17 @@ def substitute(t: Any, old: Any, new: Any) -> Any:
     old_atoms = frozenset(found)
     memo: dict = {}
     atoms_memo: dict = {}
+    fp_memo: dict = {}
+    # prime roots reduce in keys (√2·√2 = 2) but not in fingerprints: no filter then
+    filtering = not any(a.kind == "root" for a in old_atoms)
+    fo, fo_neg = (_fingerprint(old, fp_memo), _fingerprint(("*", (("q", Fraction(-1)), old)), fp_memo))
+
+    def same(u: Any, k: tuple, f: int | None) -> bool:
+        if filtering and f is not None:
+            fu = _fingerprint(u, fp_memo)
+            if fu is not None and fu != f:
+                return False
+        return key(u) == k
 
     def atoms(u: Any) -> frozenset:
         if isinstance(u, Atom):
@@ -653,9 +710,9 @@ def substitute(t: Any, old: Any, new: Any) -> Any:
         if atom_old is not None:
             hit = u == atom_old
         else:
-            hit = not isinstance(u, Atom) and u[0] != "q" and atoms(u) == old_atoms and key(u) == ko
-            hit_neg = not hit and not isinstance(u, Atom) and u[0] != "q" and atoms(u) == old_atoms and \
-                key(u) == ko_neg
+            candidate = not isinstance(u, Atom) and u[0] != "q" and atoms(u) == old_atoms
+            hit = candidate and same(u, ko, fo)
+            hit_neg = candidate and not hit and same(u, ko_neg, fo_neg)
         if hit:
             r = new
         elif hit_neg:
@@ -748,8 +805,9 @@ class Ring:
     def _frac(self, t: Any, memo: dict) -> tuple[Any, dict]:
         if isinstance(t, Atom):
             return self.gen[t], {}
-        if id(t) in memo:
-            return memo[id(t)]
+        hit = memo.get(id(t))
+        if hit is not None and hit[0] is t:
+            return hit[1]
         if t[0] == "q":
             r: tuple = (self.one * flint.fmpq(t[1].numerator, t[1].denominator), {})
         elif t[0] == "+":
@@ -791,7 +849,7 @@ class Ring:
                     r = (n * (1 / num.leading_coefficient()) ** -k, {})
                 else:
                     r = (n, {_pkey(num): (num, -k)})
-        memo[id(t)] = r
+        memo[id(t)] = (t, r)
         return r
 
     def polynomial(self, t: Any, what: str) -> Any:
@@ -1050,10 +1108,8 @@ class _Context:
 
     def pub(self, e: Any, what: str) -> Any:
         """A field that must not contain stand-ins."""
-        if isinstance(e, sympy.Basic) and set(self.alias) & e.free_symbols:
-            raise CertificateError(f"{what}: a stand-in symbol of the atom table occurs outside numerators")
         try:
-            return read(e)
+            return read(e, forbid=self.alias)
         except CertificateError as exc:
             raise CertificateError(f"{what}: {exc}") from None
 
@@ -1122,11 +1178,10 @@ def _check_rewrite(ctx: _Context, rw: Rewrite, old: Any, new: Any, out: list) ->
     data = tuple(rw.data)
     neg = lambda u: ("*", (("q", Fraction(-1)), u))  # noqa: E731
     if rule == "ideal":
-        combo = ctx.combination(data, f"rewrite {rw.old} → {rw.new}")
+        combo = ctx.combination(data, "an ideal rewrite")
         R = Ring([old, new] + [x for cr in combo for x in cr])
         (n1, d1), (n2, d2) = R.fraction(old), R.fraction(new)
-        out.append((R, n1 * d2 - n2 * d1, _check_combination(R, n1 * d2 - n2 * d1, combo,
-                                                             f"rewrite {rw.old} → {rw.new}")))
+        out.append((R, n1 * d2 - n2 * d1, _check_combination(R, n1 * d2 - n2 * d1, combo, "an ideal rewrite")))
         return
     if rule in ("sin-add", "cos-add"):
         a = ctx.pub(data[0], rule) if len(data) == 1 else None
@@ -1197,7 +1252,7 @@ def _check_dismissal(ctx: _Context, c: Condition, d: Any, printed: list, out: li
         r = _is_rational_key(key(v))
         if not ((r is not None and r != 0) or is_positive(v)):
             raise CertificateError(f"dismissal of {c.expr}: {value} is neither a nonzero rational nor positive")
-        combo = ctx.combination(cof, f"dismissal of {c.expr}")
+        combo = ctx.combination(cof, "a dismissal")
         N, M = ctx.inner(n_s, "a dismissal"), ctx.inner(m_s, "a dismissal")
         R = Ring([d, N, M, v] + [x for cr in combo for x in cr])
         fn, fd = R.fraction(d)
@@ -1205,7 +1260,7 @@ def _check_dismissal(ctx: _Context, c: Condition, d: Any, printed: list, out: li
         if not (_proportional(Np, fn) and Np * fd == Mp * fn):
             raise CertificateError(f"dismissal of {c.expr}: {n_s}/{m_s} is not its fraction")
         target = Np - R.polynomial(v, "P") * Mp
-        out.append((R, target, _check_combination(R, target, combo, f"dismissal of {c.expr}")))
+        out.append((R, target, _check_combination(R, target, combo, "a dismissal")))
         return
     if why and why[0] == "same-as" and len(why) == 6:
         _, other, lam, n_s, n_o, cof = why
@@ -1214,14 +1269,14 @@ def _check_dismissal(ctx: _Context, c: Condition, d: Any, printed: list, out: li
         lr = _is_rational_key(key(lam_t))
         if not any(key(o) == key(p) for p in printed) or lr is None or lr == 0:
             raise CertificateError(f"dismissal of {c.expr}: {other} is not a printed condition, or λ = {lam}")
-        combo = ctx.combination(cof, f"dismissal of {c.expr}")
+        combo = ctx.combination(cof, "a dismissal")
         N, No = ctx.inner(n_s, "a dismissal"), ctx.inner(n_o, "a dismissal")
         R = Ring([d, o, N, No] + [x for cr in combo for x in cr])
         Np, Nop = R.polynomial(N, "N"), R.polynomial(No, "Nₑ")
         if not (_proportional(Np, R.fraction(d)[0]) and _proportional(Nop, R.fraction(o)[0])):
             raise CertificateError(f"dismissal of {c.expr}: the stated numerators are not those of it and {other}")
         target = Np - Nop * flint.fmpq(lr.numerator, lr.denominator)
-        out.append((R, target, _check_combination(R, target, combo, f"dismissal of {c.expr}")))
+        out.append((R, target, _check_combination(R, target, combo, "a dismissal")))
         return
     if why and why[0] == "range" and len(why) == 2:
         k = why[1]
@@ -1324,7 +1379,7 @@ def _check(cert: Certificate) -> list:
         # a denominator of the rewritten form that is the image of an earlier one has its value there
         # (every rule replaces a term by one of equal value under the assumptions): it needs no new condition
         tracked = list(denominators(cur))
-        for rw in tuple(comp.rewrites):
+        for k, rw in enumerate(tuple(comp.rewrites)):
             if type(rw) is not Rewrite:
                 raise CertificateError(f"not a Rewrite: {rw!r}")
             old, new = ctx.pub(rw.old, "a rewrite"), ctx.pub(rw.new, "a rewrite")
@@ -1332,9 +1387,12 @@ def _check(cert: Certificate) -> list:
             if nxt == cur:
                 continue  # it does not occur outside opaque nodes (or old = new exactly): nothing changes
             start = len(found)
-            _check_rewrite(ctx, rw, old, new, found)
+            try:
+                _check_rewrite(ctx, rw, old, new, found)
+            except CertificateError as exc:
+                raise CertificateError(f"component {j}, rewrite {k} [{rw.rule}]: {exc}") from None
             for i in range(start, len(found)):
-                found[i] = (f"component {j}: rewrite {rw.old} → {rw.new}", *found[i])
+                found[i] = (f"component {j}: rewrite {k}", *found[i])
             tracked = [substitute(d, old, new) for d in tracked]
             covered = set().union(*(_factor_keys(d) for d in tracked))
             fresh = [d for d in denominators(nxt) if not _factor_keys(d) <= covered]
@@ -1349,9 +1407,9 @@ def _check(cert: Certificate) -> list:
         combo = ctx.combination(comp.cofactors, f"component {j}")
         stated = ctx.inner(comp.numerator, "a numerator")
         R = Ring([result, stated] + [x for cr in combo for x in cr])
-        num, sp = R.fraction(result)[0], R.polynomial(stated, f"numerator {comp.numerator}")
+        num, sp = R.fraction(result)[0], R.polynomial(stated, f"the numerator of component {j}")
         if not _proportional(num, sp):
-            raise CertificateError(f"{comp.numerator} is not the numerator of {comp.result}")
+            raise CertificateError(f"component {j}: the stated numerator is not the numerator of its result")
         found.append((f"component {j}: numerator", R, sp, _check_combination(R, sp, combo, f"component {j}")))
     for d in needed:
         if fraction_of(d)[0].is_zero():
@@ -1367,12 +1425,12 @@ def _check(cert: Certificate) -> list:
     if missing:
         raise CertificateError(f"denominator(s) not among the conditions: {[_text(d) for d in missing[:3]]}")
     printed = [d for c, d in conds if c.dismissal is None]
-    for c, d in conds:
+    for i_c, (c, d) in enumerate(conds):
         if c.dismissal is not None:
             start = len(found)
             _check_dismissal(ctx, c, d, printed, found)
             for i in range(start, len(found)):
-                found[i] = (f"dismissal of {c.expr}", *found[i])
+                found[i] = (f"dismissal {i_c}", *found[i])
     _point(ctx, tuple(cert.point), printed)
     return found
 
