@@ -74,7 +74,7 @@ class TestRejectsTampering:
         wide = dataclasses.replace(cert, ranges=(qs.AngleRange(th, 0, 2 * sp.pi),))
         with pytest.raises(CertificateError, match="not licensed"):
             kernel.check(wide)
-        with pytest.raises(CertificateError, match="no AngleRange number"):
+        with pytest.raises(CertificateError, match="not licensed by range 3"):
             kernel.check(replace_component(cert, rewrites=(dataclasses.replace(rw, data=(3, 1)),)))
         with pytest.raises(CertificateError, match="not shown positive"):
             kernel.check(replace_component(cert, rewrites=(dataclasses.replace(rw, data=(0, x)),)))
@@ -84,11 +84,12 @@ class TestRejectsTampering:
     def test_a_rewrite_must_occur_and_results_must_agree(self):
         cert = qs.prove_equal(sp.sin(2 * t), 2 * sp.sin(t) * sp.cos(t)).certificate
         rw = cert.components[0].rewrites[0]
-        with pytest.raises(CertificateError, match="does not occur"):
+        # a rewrite that does not occur changes nothing: the result no longer agrees
+        with pytest.raises(CertificateError, match="not give the stated result"):
             kernel.check(replace_component(cert, rewrites=(dataclasses.replace(rw, old=sp.sin(3 * t)),)))
         with pytest.raises(CertificateError, match="not the addition law"):
             kernel.check(replace_component(cert, rewrites=(dataclasses.replace(rw, new=2 * sp.sin(t)),)))
-        with pytest.raises(CertificateError, match="not the stated result"):
+        with pytest.raises(CertificateError, match="not give the stated result"):
             kernel.check(replace_component(cert, result=sp.S.One))
 
     def test_ideal_rewrite_needs_its_cofactors(self):
@@ -103,15 +104,15 @@ class TestRejectsTampering:
         claim = sp.Integral(sp.Abs(th), (th, -1, 0)) - sp.Integral(th, (th, -1, 0))
         comp = kernel.ComponentCertificate(claim, (rw,), sp.S.Zero, sp.S.Zero, ())
         cert = kernel.Certificate((), (qs.AngleRange(th, 0, 1),), (comp,), (), ((th, sp.Rational(1, 2)),))
-        with pytest.raises(CertificateError, match="opaque nodes"):
-            kernel.check(cert)
+        with pytest.raises(CertificateError, match="not give the stated result"):
+            kernel.check(cert)  # |θ| inside the integral is not replaced: the result 0 does not follow
 
     def test_conditions_cannot_be_dropped_or_dismissed_falsely(self):
         cert = qs.prove_equal((x**2 - y**2) / (x - y), x + y).certificate
         with pytest.raises(CertificateError, match="not among the conditions"):
             kernel.check(dataclasses.replace(cert, conditions=()))
         forged = (Condition(x - y, ("equals", sp.S.One, x - y, sp.S.One, ())),)
-        with pytest.raises(CertificateError, match="do not show"):
+        with pytest.raises(CertificateError, match="cofactors do not combine"):
             kernel.check(dataclasses.replace(cert, conditions=forged))
         with pytest.raises(CertificateError, match="not positive"):
             kernel.check(dataclasses.replace(cert, conditions=(Condition(x - y, ("positive",)),)))
@@ -131,8 +132,11 @@ class TestRejectsTampering:
     def test_the_atom_table(self):
         cert = qs.prove_equal(sp.sin(2 * t), 2 * sp.sin(t) * sp.cos(t)).certificate
         s, a = cert.atoms[0]
+        # a second name for the same atom is harmless (stand-ins are read as their atoms) …
+        assert kernel.check(dataclasses.replace(cert, atoms=cert.atoms + ((sp.Dummy("z"), a),)))
+        # … a name that is not a fresh Dummy, or one used twice, is not
         with pytest.raises(CertificateError, match="bad atom table"):
-            kernel.check(dataclasses.replace(cert, atoms=cert.atoms + ((sp.Dummy("z"), a),)))
+            kernel.check(dataclasses.replace(cert, atoms=cert.atoms + ((s, sp.cos(t)),)))
         with pytest.raises(CertificateError, match="bad atom table"):
             kernel.check(dataclasses.replace(cert, atoms=((x, a),)))
 
@@ -203,8 +207,7 @@ class TestReviewHoles:
     def test_stand_ins_outside_numerators_and_cofactors(self):
         claim, B = self._zero_over_zero()
         a0, a1 = sp.Dummy("a0"), sp.Dummy("a1")
-        alg = kernel.Algebra([claim], stand_in={sp.sin(x): a0, sp.cos(x): a1})
-        N = alg.to_expr(alg.fraction(claim).numer)
+        N = sp.expand(claim.xreplace({sp.sin(x): a0, sp.cos(x): a1}) * (a0**2 + a1**2 - 1))
         comp = kernel.ComponentCertificate(claim, (), claim, N, ((Relation("pythagoras", x), sp.Integer(-41)),))
         E = a0**2 + a1**2 - 1
         conds = (Condition(E, None), Condition(B, ("same-as", E, sp.S.One, E, E, ())))
@@ -219,8 +222,8 @@ class TestReviewHoles:
         cert = kernel.Certificate((), (), (), (Condition(B, ("equals", s, B, sp.S.One, ())),), (), ((s, B),))
         with pytest.raises(CertificateError, match="bad atom table"):
             kernel.check(cert)
-        plain = sp.Dummy("p")
-        with pytest.raises(CertificateError, match="bad atom table"):
+        plain = sp.Dummy("p")  # a stand-in for a sum is read as that sum; s itself is then a symbol
+        with pytest.raises(CertificateError, match="cofactors do not combine"):
             kernel.check(dataclasses.replace(cert, atoms=((plain, B),)))
 
     def test_lying_containers_are_read_once(self):
@@ -272,38 +275,79 @@ class TestReviewHoles:
 
     def test_non_finite_relations(self):
         comp = kernel.ComponentCertificate(sp.sin(sp.oo), (), sp.sin(sp.oo), sp.sin(sp.oo), ())
-        with pytest.raises(CertificateError, match="not finite"):
+        with pytest.raises(CertificateError, match="not an exact finite number"):
             kernel.check(kernel.Certificate((), (), (comp,), (), ()))
 
 
 class TestNumbersAndForms:
-    def test_sign_of_number_is_exact_or_undecided(self):
-        s = kernel.sign_of_number
+    def test_sign_is_exact_or_undecided(self):
+        def s(e):
+            return kernel.sign(kernel.read(e))
+
         assert s(sp.pi - sp.Rational(22, 7)) == -1 and s(sp.sqrt(2) - sp.Rational(7, 5)) == 1
-        assert s(sp.sqrt(2) ** 2 - 2) == 0 and s(sp.sin(sp.pi / 3) - sp.sqrt(3) / 2) == 0
-        # equal but not shown equal by expansion: undecided, never "nonzero"
+        assert s(sp.sqrt(6) - sp.sqrt(2) * sp.sqrt(3)) == 0  # roots of primes: √6 = √2·√3 exactly
+        assert s(sp.sin(sp.pi / 3, evaluate=False) - sp.sqrt(3) / 2) == 0  # the kernel's own value table
+        # equal but not shown equal exactly: undecided, never "nonzero"
         assert s(sp.sqrt(2) + sp.sqrt(3) - sp.sqrt(5 + 2 * sp.sqrt(6))) is None
-        assert s(x) is None and s(sp.acos(sp.Rational(1, 3)) - 1) is None
+        assert s(sp.log(4) - 2 * sp.log(2)) is None and s(sp.cosh(1) ** 2 - sp.sinh(1) ** 2 - 1) is None
+        assert s(x) is None and s(sp.acos(sp.Rational(1, 3)) - 1) == 1
+        # atan2 on a ball around 0 is no enclosure of π: undecided (mpmath's iv gave [π, π])
+        assert s(sp.atan2(0, sp.log(4) - 2 * sp.log(2), evaluate=False) - sp.pi) is None
+        assert s(sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False)) == 0 or \
+            s(sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False) - sp.pi) == -1
+
+    def test_sympy_evaluation_is_not_trusted(self):
+        u = sp.Symbol("u", real=True)
+        term = kernel.read(sp.sign(sp.sin(u + sp.log(4) - 2 * sp.log(2))))
+        after = kernel.substitute(term, kernel.read(u), kernel.read(sp.S.Zero))
+        assert isinstance(after, kernel.Atom) and after.head == "sign"  # not −1, as sympy's evalf made it
+        assert kernel.sign(after) is None
 
     def test_positivity_and_nonnegativity_by_form(self):
-        assert kernel.is_declared_positive(r_pos**2 + 1) and kernel.is_declared_positive(sp.exp(x))
-        assert not kernel.is_declared_positive(x**2) and not kernel.is_declared_positive(x**2 + 1)
-        assert kernel.is_nonnegative_by_form(x**2 + sp.Abs(y)) and kernel.is_nonnegative_by_form(sp.sqrt(x**2 + 1))
-        assert kernel.is_nonnegative_by_form(sp.atan2(sp.sqrt(x**2), y))
-        assert not kernel.is_nonnegative_by_form(sp.atan2(x, y)) and not kernel.is_nonnegative_by_form(x)
+        r = kernel.read
+        assert kernel.is_positive(r(r_pos**2 + 1)) and kernel.is_positive(r(sp.exp(x)))
+        assert not kernel.is_positive(r(x**2)) and not kernel.is_positive(r(x**2 + 1))
+        assert kernel.is_nonneg(r(x**2 + sp.Abs(y))) and kernel.is_nonneg(r(sp.sqrt(x**2 + 1)))
+        assert kernel.is_nonneg(r(sp.atan2(sp.sqrt(x**2 + 1), y)))
+        assert not kernel.is_nonneg(r(sp.atan2(x, y))) and not kernel.is_nonneg(r(x))
 
     def test_denominators(self):
-        assert kernel.denominators(1 / (x - y) + x / sp.sqrt(y)) == {x - y, y}
-        assert kernel.denominators(x**2 + 1) == set()
+        ds = kernel.denominators(kernel.read(1 / (x - y) + x / sp.sqrt(y)))
+        assert {kernel.key(d) for d in ds} == {kernel.key(kernel.read(x - y)), kernel.key(kernel.read(y))}
+        assert kernel.denominators(kernel.read(x**2 + 1)) == []
 
     def test_fractions_keep_their_denominators(self):
-        A = kernel.Algebra([(x**2 - y**2) / (x - y)])
-        f = A.fraction((x**2 - y**2) / (x - y))
-        assert f.numer.as_expr() == x**2 - y**2 and f.denom.as_expr() == x - y
+        n, d, R = kernel.fraction_of(kernel.read((x**2 - y**2) / (x - y)))
+        assert n.total_degree() == 2 and d.total_degree() == 1 and len(R.atoms) == 2
         with pytest.raises(CertificateError, match="not a polynomial"):
-            A.polynomial(1 / (x - y))
+            R.polynomial(kernel.read(1 / (x - y)), "1/(x − y)")
+
+    def test_declared_assumptions_understood_or_refused(self):
+        assert kernel.refused_assumption(sp.Symbol("a", positive=True)) is None
+        for flags in ({"polar": True}, {"extended_positive": True}, {"zero": True}, {"prime": True},
+                      {"real": False}):
+            why = kernel.refused_assumption(sp.Symbol("a", **flags))
+            assert why and next(iter(flags)) in why
+        assert kernel.refused_assumption(sp.Function("g", nonnegative=True)(t))
+        assert kernel.refused_assumption(sp.Function("h", integer=True)(t))
+        assert kernel.refused_assumption(sp.Function("f", positive=True)(t)) is None
+        assert kernel.declared_facts(sp.Symbol("n", even=True)) >= {"even", "integer", "rational", "real"}
+
+    def test_mixed_partials_are_one_atom(self):
+        u, v = sp.symbols("u v", real=True)
+        F = sp.Function("F", real=True)
+        assert kernel.read(sp.Derivative(F(u, v), u, v)) == kernel.read(sp.Derivative(F(u, v), v, u))
+
+    def test_the_kernel_imports_neither_the_search_nor_the_assumptions(self):
+        import ast
+        import inspect
+
+        tree = ast.parse(inspect.getsource(kernel))
+        imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+        imported |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        assert not any(m and ("search" in m or "assumptions" in m or "polyview" in m) for m in imported)
 
     def test_explain_reads_the_certificate(self):
         text = repr(qs.prove_equal(p * qs.conjugate(p), qs.Quaternion(1, 0, 0, 0), [qs.unit(p, "p")]).certificate)
-        assert "constraint g0 = p_w² + p_x² + p_y² + p_z² − 1" in text and "N = (1)·g0" in text
+        assert "constraint g0 = p_w**2 + p_x**2 + p_y**2 + p_z**2 - 1" in text and "N = (1)·constraint[0]" in text
         assert "a point where the assumptions hold" in text

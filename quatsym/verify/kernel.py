@@ -567,7 +567,7 @@ def _read1(e: Any, alias: dict, memo: dict) -> Any:
     if e is sympy.S.ImaginaryUnit:
         return Atom("I", "I")
     if isinstance(e, (sympy.Float, sympy.core.numbers.Infinity, sympy.core.numbers.NegativeInfinity,
-                      sympy.core.numbers.ComplexInfinity, sympy.core.numbers.NaN)):
+                      sympy.core.numbers.ComplexInfinity, sympy.core.numbers.NaN, sympy.AccumBounds)):
         raise CertificateError(f"{e} is not an exact finite number (a Float, oo, zoo or nan)")
     if isinstance(e, sympy.Symbol):
         if e in alias:
