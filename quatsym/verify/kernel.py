@@ -6,9 +6,12 @@ after :func:`check` has accepted the :class:`Certificate` the search produced.
 
 Size and trusted dependencies
 -----------------------------
-This module (about 850 lines) is the whole trusted part.  It depends on
-FLINT through python-flint (``fmpq_mpoly``: exact polynomials over ℚ; ``arb``:
-rigorous balls) and on Python's ``fractions``.  From sympy it only *reads*
+This module (about 1,600 lines, 1,250 of them code — more than the sympy-based
+kernel it replaces, which left its arithmetic and its numbers to sympy) is the
+whole trusted part.  It depends on FLINT through python-flint (``fmpq_mpoly``:
+exact polynomials over ℚ, their factorization; ``arb``: rigorous balls; ``fmpz``
+factorization of integers) and on Python's ``fractions`` and ``hashlib`` (term
+fingerprints, used only to skip comparisons, never to accept one).  From sympy it only *reads*
 trees (``type``, ``.args``, ``.p``/``.q`` of rationals, the *declared*
 assumptions of symbols): it never calls a sympy constructor, ``xreplace``,
 ``expand``, a zero test or a sign — sympy's automatic evaluation (which

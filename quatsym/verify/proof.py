@@ -7,28 +7,39 @@ under assumptions (:class:`~quatsym.verify.Constraint`,
 1. the search (:mod:`quatsym.verify.search`) finds a certificate — rewrites
    licensed by the assumptions, then each component's numerator written as a
    combination of the constraint polynomials and ``sin²X + cos²X − 1``;
-2. the kernel (:func:`quatsym.verify.kernel.check`, exact polynomial arithmetic
-   only) accepts that certificate, including one exact real point where the
-   assumptions hold and no printed denominator vanishes.
+2. the kernel (:func:`quatsym.verify.kernel.check`: its own exact terms, FLINT
+   polynomials and Arb balls, no sympy evaluation) accepts that certificate,
+   including one exact real point where the assumptions hold and no printed
+   denominator vanishes.
 
 The verdict names everything the theorem needs: the assumptions (their text
-derived from the expressions), the declared symbol assumptions it can use
-(``r > 0``), and every denominator that was cleared and is not nonzero by the
-assumptions, as a line ``holds where D ≠ 0``.  What cannot be seen: sympy
-simplifies some expressions when they are built (``x/x`` is ``1`` before the
-proof starts), so a condition that disappeared there is not printed, and a claim
-that sympy already reduced to 0 is reported as such in the verdict (a note:
-"nothing was left to check").
+derived from the expressions), every declared symbol assumption the kernel may
+use (``r > 0``, ``n even``, ``f is C²`` for mixed partials), and every
+denominator that was cleared and is not nonzero by the assumptions, as a line
+``holds where D ≠ 0``.  Four verdicts (:attr:`Proof.verdict`):
+
+* ``PROVEN`` — the kernel checked the certificate (``bool(proof)`` is True only
+  then; :meth:`Proof.to_coq` exports its ring identities for ``coqc``);
+* ``REFUTED`` — an exact point where the assumptions hold and the two sides
+  differ, checked by the kernel with rigorous intervals, printed with both values
+  (searched for when no certificate is found);
+* ``TRIVIAL`` — sympy built every component as 0 before any check (``x/x`` is 1,
+  ``Abs(x)**2`` is ``x**2``): nothing was checked, and it is not counted as proven;
+* ``NOT PROVEN`` — undecided, with a hint to corroborate it with ``witness``.
 
 Refused (``ValueError`` / ``TypeError``, never a verdict): Floats anywhere in
 the claim or the assumptions (use ``sympy.Rational`` or ``sympy.nsimplify``),
 assumptions that cannot be shown satisfiable ("assumptions could not be shown
-satisfiable"), an empty claim, sides of different shapes in
-:func:`prove_equal`, Quaternions built with sympy's hidden ``norm=``,
-non-commuting symbols and matrix expressions (``TypeError``), and values that
-are not finite (``oo``, ``zoo`` from a division by 0, ``nan``).
-A claim whose denominator vanishes wherever the assumptions hold is
-``NOT PROVEN`` with the reason ``0/0``.
+satisfiable"), symbol assumptions the kernel does not state (polar,
+extended_*, zero, prime …; undefined functions may declare only real,
+positive, negative or nonzero), an empty claim, sides of different shapes or
+kinds in :func:`prove_equal` (Quaternion, Matrix, numpy or sympy array, list),
+Quaternions built with sympy's hidden ``norm=``, non-commuting symbols and
+matrix expressions (``TypeError``), and values that are not finite (``oo``,
+``zoo`` from a division by 0, ``nan``).  A claim whose denominator vanishes
+wherever the assumptions hold is ``NOT PROVEN`` with the reason ``0/0``.
+Set the environment variable ``QUATSYM_COQ_DIR`` to a directory and every
+``PROVEN`` verdict writes its Coq file there (tests/test_coq.py).
 """
 
 from __future__ import annotations
