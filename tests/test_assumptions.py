@@ -49,3 +49,24 @@ def test_angle_range_bounds_and_labels():
         qs.AngleRange(theta, 0, y)
     with pytest.raises(ValueError, match="Float"):
         qs.AngleRange(theta, 0, sp.Float(3.14))
+
+
+def test_angle_range_bounds_are_decided_by_the_kernel():
+    # 22/7 > π: the range is empty (decided with an Arb ball), and one equal to [π, π] is allowed when closed
+    with pytest.raises(ValueError, match="empty"):
+        qs.AngleRange(theta, sp.Rational(22, 7), sp.pi)
+    assert qs.AngleRange(theta, sp.pi, sp.pi).label == "pi ≤ theta ≤ pi"
+    # an exact zero in disguise cannot be compared with 0: refused, not guessed
+    with pytest.raises(ValueError, match="cannot decide"):
+        qs.AngleRange(theta, sp.log(4) - 2 * sp.log(2), 0, open_lo=True)
+    # atan2(0, x) for x slightly above 0 is 0 (mpmath's interval atan2 said π)
+    bound = sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False)
+    with pytest.raises(ValueError, match="empty"):
+        qs.AngleRange(theta, 1, bound + sp.Rational(1, 2))
+
+
+def test_constraints_are_read_by_the_kernel():
+    u = sp.Symbol("u", real=True)
+    assert qs.Constraint(sp.sign(u) - 1).expr == sp.sign(u) - 1  # sign(u) is an atom: a polynomial in it
+    with pytest.raises(ValueError, match="polynomial"):
+        qs.Constraint(1 / u - 1)
