@@ -1,7 +1,8 @@
 """The proof engine: symbolic proofs checked by a small kernel, numeric witnesses, refusals.
 
 This package only re-exports; see :mod:`.proof` (proofs: :mod:`.search` finds
-certificates, :mod:`.kernel` checks them), :mod:`.witness`
+certificates with the sympy view of :mod:`.polyview`, :mod:`.kernel` checks them
+on its own exact terms, :mod:`.coq` exports them to Coq), :mod:`.witness`
 (numeric corroboration) and :mod:`.refusal` (expected errors).
 """
 

@@ -1,7 +1,9 @@
 """The untrusted half of the proof engine: finding a certificate for the kernel.
 
 Nothing here is trusted: :mod:`quatsym.verify.kernel` re-checks everything it
-produces.  For each component of a claim the search
+produces, on its own terms (it re-reads every expression and redoes every
+rewrite; where sympy's evaluation changed a term in a way the kernel's exact
+rules do not, the certificate is rejected and the claim stays unproven).  For each component of a claim the search
 
 1. applies the :class:`~quatsym.verify.AngleRange` rewrites it can
    (``|θ| → θ``, ``|sin θ| → sin θ``, ``atan2(k sin θ, k cos θ) → θ``) and
