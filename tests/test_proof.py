@@ -214,3 +214,22 @@ def test_a_claim_that_sympy_already_reduced_to_zero_is_trivial_not_proven():
     assert "nothing was checked" in repr(proof)
     proof = qs.prove_equal(sp.sin(2 * t), 2 * sp.sin(t) * sp.cos(t))
     assert proof.verdict == "PROVEN" and "nothing was checked" not in repr(proof)
+
+
+def test_the_assumptions_a_proof_uses_are_printed():
+    u, v = sp.symbols("u v", real=True)
+    F = sp.Function("F", real=True)
+    proof = qs.prove_equal(sp.Derivative(F(u, v), u, v), sp.Derivative(F(u, v), v, u))
+    assert proof and "F is C² (assumed: its mixed partial derivatives commute)" in repr(proof)
+    r, n = sp.Symbol("r", positive=True), sp.Symbol("n", even=True)
+    proof = qs.prove_equal(sp.sqrt(r**2 * sp.sin(u) ** 2 + r**2 * sp.cos(u) ** 2), r)
+    assert proof and "r > 0 (declared)" in repr(proof)
+    assert "n even (declared)" in repr(qs.prove_equal(n * (n + 1), n**2 + n))
+
+
+@pytest.mark.parametrize("flags", [{"polar": True}, {"extended_positive": True}, {"zero": True},
+                                   {"commutative": True, "prime": True}])
+def test_assumptions_the_kernel_cannot_state_are_refused_with_their_name(flags):
+    z = sp.Symbol("z", **flags)
+    with pytest.raises(ValueError, match=next(k for k in flags if k != "commutative")):
+        qs.prove_equal(sp.Abs(z) + x, z + x)

@@ -136,7 +136,7 @@ class Proof:
 
     def __repr__(self) -> str:
         status = self.verdict
-        given = [g.text for g in self.given] + [f"{d} (declared)" for d in self.declared]
+        given = [g.text for g in self.given] + [d if "(assumed" in d else f"{d} (declared)" for d in self.declared]
         lines = [f"{status}: {self.claim}", f"  claim: {self._claim_text()}",
                  f"  assumptions: {'; '.join(given) or 'none'}"]
         lines += [f"  holds where {condition_text(c)} ≠ 0" for c in self.conditions]
@@ -309,7 +309,7 @@ def _declared(exprs: Iterable[Any]) -> tuple:
     mixed = sorted({str(d.expr.func) for e in exprs for d in e.atoms(sympy.Derivative)
                     if isinstance(d.expr, sympy.core.function.AppliedUndef)
                     and len({v for v, _ in d.variable_count}) > 1}, key=str)
-    out += [f"{f} is C² (mixed partial derivatives commute)" for f in mixed]
+    out += [f"{f} is C² (assumed: its mixed partial derivatives commute)" for f in mixed]
     return tuple(out)
 
 
