@@ -10,6 +10,7 @@ with a line that says so (CI installs Debian's ``coq``: .ci/run).
 import re
 import shutil
 import subprocess
+import warnings
 from pathlib import Path
 
 import nbformat
@@ -21,6 +22,9 @@ from quatsym.tools.runner import _cleanup, _client, _kernel_options
 from quatsym.verify.proof import COQ_DIR_VARIABLE
 
 COQC = shutil.which("coqc")
+if COQC is None:  # a line in pytest's summary, not only an "s"
+    warnings.warn("coqc not found: the Coq check of the proof certificates (tests/test_coq.py) is skipped; "
+                  "install Debian's coq (apt-get install coq), as .ci/run does", stacklevel=1)
 pytestmark = pytest.mark.skipif(COQC is None, reason="coqc not found: the Coq check of the certificates is skipped "
                                                      "(install Debian's coq, as .ci/run does)")
 NOTEBOOKS = sorted((Path(__file__).resolve().parent.parent / "notebooks").glob("*.ipynb"))
