@@ -42,7 +42,8 @@ excludes 0.  Anything else is undecided and the step is refused.
 Certificate format
 ------------------
 * ``constraints`` — polynomial assumptions ``gᵢ = 0``; ``ranges`` — intervals
-  ``lo ≤ θ ≤ hi`` (:class:`Range`, either end open).
+  ``lo ≤ θ ≤ hi`` (objects with ``symbol``, ``lo``, ``hi``, ``open_lo``,
+  ``open_hi``, read once: :class:`~quatsym.verify.AngleRange`; either end open).
 * ``components`` — one :class:`ComponentCertificate` per claim component:
   ``rewrites`` (each replaces every occurrence of ``old`` by ``new`` outside
   opaque nodes, checked on the kernel's terms and licensed by ``rule``:
@@ -87,7 +88,7 @@ import sympy
 from sympy.core.function import AppliedUndef
 
 __all__ = [
-    "CertificateError", "Rewrite", "Relation", "Condition", "ComponentCertificate", "Certificate", "Range",
+    "CertificateError", "Rewrite", "Relation", "Condition", "ComponentCertificate", "Certificate",
     "check", "explain", "identities", "read", "sign", "check_point", "check_counterexample", "value_text",
     "declared_facts", "refused_assumption", "equal_terms", "fraction_of", "compare", "is_polynomial",
 ]
@@ -136,17 +137,6 @@ class ComponentCertificate:
     result: sympy.Expr
     numerator: sympy.Expr
     cofactors: tuple
-
-
-@dataclass(frozen=True)
-class Range:
-    """``lo ≤ symbol ≤ hi`` (``<`` at an open end); the kernel's view of an AngleRange."""
-
-    symbol: Any
-    lo: Any
-    hi: Any
-    open_lo: bool = False
-    open_hi: bool = False
 
 
 @dataclass(frozen=True)
