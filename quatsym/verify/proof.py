@@ -7,28 +7,39 @@ under assumptions (:class:`~quatsym.verify.Constraint`,
 1. the search (:mod:`quatsym.verify.search`) finds a certificate — rewrites
    licensed by the assumptions, then each component's numerator written as a
    combination of the constraint polynomials and ``sin²X + cos²X − 1``;
-2. the kernel (:func:`quatsym.verify.kernel.check`, exact polynomial arithmetic
-   only) accepts that certificate, including one exact real point where the
-   assumptions hold and no printed denominator vanishes.
+2. the kernel (:func:`quatsym.verify.kernel.check`: its own exact terms, FLINT
+   polynomials and Arb balls, no sympy evaluation) accepts that certificate,
+   including one exact real point where the assumptions hold and no printed
+   denominator vanishes.
 
 The verdict names everything the theorem needs: the assumptions (their text
-derived from the expressions), the declared symbol assumptions it can use
-(``r > 0``), and every denominator that was cleared and is not nonzero by the
-assumptions, as a line ``holds where D ≠ 0``.  What cannot be seen: sympy
-simplifies some expressions when they are built (``x/x`` is ``1`` before the
-proof starts), so a condition that disappeared there is not printed, and a claim
-that sympy already reduced to 0 is reported as such in the verdict (a note:
-"nothing was left to check").
+derived from the expressions), every declared symbol assumption the kernel may
+use (``r > 0``, ``n even``, ``f is C²`` for mixed partials), and every
+denominator that was cleared and is not nonzero by the assumptions, as a line
+``holds where D ≠ 0``.  Four verdicts (:attr:`Proof.verdict`):
+
+* ``PROVEN`` — the kernel checked the certificate (``bool(proof)`` is True only
+  then; :meth:`Proof.to_coq` exports its ring identities for ``coqc``);
+* ``REFUTED`` — an exact point where the assumptions hold and the two sides
+  differ, checked by the kernel with rigorous intervals, printed with both values
+  (searched for when no certificate is found);
+* ``TRIVIAL`` — sympy built every component as 0 before any check (``x/x`` is 1,
+  ``Abs(x)**2`` is ``x**2``): nothing was checked, and it is not counted as proven;
+* ``NOT PROVEN`` — undecided, with a hint to corroborate it with ``witness``.
 
 Refused (``ValueError`` / ``TypeError``, never a verdict): Floats anywhere in
 the claim or the assumptions (use ``sympy.Rational`` or ``sympy.nsimplify``),
 assumptions that cannot be shown satisfiable ("assumptions could not be shown
-satisfiable"), an empty claim, sides of different shapes in
-:func:`prove_equal`, Quaternions built with sympy's hidden ``norm=``,
-non-commuting symbols and matrix expressions (``TypeError``), and values that
-are not finite (``oo``, ``zoo`` from a division by 0, ``nan``).
-A claim whose denominator vanishes wherever the assumptions hold is
-``NOT PROVEN`` with the reason ``0/0``.
+satisfiable"), symbol assumptions the kernel does not state (polar,
+extended_*, zero, prime …; undefined functions may declare only real,
+positive, negative or nonzero), an empty claim, sides of different shapes or
+kinds in :func:`prove_equal` (Quaternion, Matrix, numpy or sympy array, list),
+Quaternions built with sympy's hidden ``norm=``, non-commuting symbols and
+matrix expressions (``TypeError``), and values that are not finite (``oo``,
+``zoo`` from a division by 0, ``nan``).  A claim whose denominator vanishes
+wherever the assumptions hold is ``NOT PROVEN`` with the reason ``0/0``.
+Set the environment variable ``QUATSYM_COQ_DIR`` to a directory and every
+``PROVEN`` verdict writes its Coq file there (tests/test_coq.py).
 """
 
 from __future__ import annotations
@@ -68,10 +79,32 @@ class Proof:
     reason: str | None = None
     _accepted: object = field(default=None, repr=False, compare=False)
     _claimed: tuple = field(default=(), repr=False, compare=False)
+    #: ``PROVEN``, ``REFUTED``, ``TRIVIAL`` or ``NOT PROVEN`` (see :attr:`verdict`).
+    status: str = "NOT PROVEN"
+    #: For REFUTED: ``((variable, value), …)``, the component index and the two sides' values (text).
+    counterexample: tuple = ()
 
     @property
     def holds(self) -> bool:
         return self.certificate is not None and self._accepted is self.certificate
+
+    @property
+    def verdict(self) -> str:
+        """``PROVEN`` (the kernel checked a certificate), ``REFUTED`` (a counterexample point, checked by the
+        kernel with rigorous intervals), ``TRIVIAL`` (sympy built every component as 0 before any check:
+        nothing was checked, not counted as proven) or ``NOT PROVEN`` (undecided)."""
+        return "PROVEN" if self.holds else self.status if self.status != "PROVEN" else "NOT PROVEN"
+
+    def to_coq(self) -> str:
+        """The certificate's ring identities as a Coq file (``coqc`` checks them with ``ring``).
+
+        See :mod:`quatsym.verify.coq` for what it states and what stays checked by the Python kernel alone.
+        """
+        from .coq import certificate_to_coq
+
+        if not self.holds or self.certificate is None:
+            raise CertificateError(f"no certificate to export: the claim is {self.verdict}")
+        return certificate_to_coq(self.certificate, self.claim)
 
     def check(self) -> bool:
         """Re-run the kernel on the certificate: True, or :class:`~quatsym.verify.kernel.CertificateError`."""
@@ -102,8 +135,8 @@ class Proof:
         return f"{first} = 0" if len(parts) == 1 else f"{len(parts)} components, the first {first} = 0"
 
     def __repr__(self) -> str:
-        status = "PROVEN" if self.holds else "NOT PROVEN"
-        given = [g.text for g in self.given] + [f"{d} (declared)" for d in self.declared]
+        status = self.verdict
+        given = [g.text for g in self.given] + [d if "(assumed" in d else f"{d} (declared)" for d in self.declared]
         lines = [f"{status}: {self.claim}", f"  claim: {self._claim_text()}",
                  f"  assumptions: {'; '.join(given) or 'none'}"]
         lines += [f"  holds where {condition_text(c)} ≠ 0" for c in self.conditions]
@@ -115,11 +148,18 @@ class Proof:
             if dismissed:
                 parts.append(f"{dismissed} denominator(s) nonzero by the assumptions")
             lines.append(f"  certificate checked by the kernel: {', '.join(parts)}")
-            if all(c.claim == 0 for c in cert.components):
-                lines.append("  note: sympy had already reduced every component to 0 as it built the claim; "
-                             "nothing was left to check")
-        else:
+        elif status == "TRIVIAL":
+            lines.append("  note: sympy reduced every component to 0 as it built the claim, before any check: "
+                         "nothing was checked (not counted as proven; state the claim so that sympy keeps it, "
+                         "or witness it)")
+        elif status == "REFUTED":
+            point, j, lhs, rhs = self.counterexample
             lines.append(f"  reason: {self.reason}")
+            lines.append("  counterexample: " + ", ".join(f"{a} = {text(v)}" for a, v in point))
+            lines.append(f"  component {j}: left side = {lhs}, right side = {rhs}")
+        if status not in ("PROVEN", "TRIVIAL"):
+            if status != "REFUTED":
+                lines.append(f"  reason: {self.reason}")
             left = [r for r in self.residuals if r != 0]
             if left:
                 lines.append(f"  nonzero residual components: {len(left)} of {len(self.residuals)}")
@@ -173,7 +213,7 @@ def _structure(x: Any) -> Any:
         return "quaternion"
     if isinstance(x, sympy.MatrixBase):
         return ("matrix", *x.shape)
-    if isinstance(x, np.ndarray):
+    if isinstance(x, (np.ndarray, sympy.NDimArray)):  # numpy object arrays and sympy Arrays: their exact shape
         return ("array", *x.shape)
     if isinstance(x, (list, tuple)):
         return [_structure(e) for e in x]
@@ -188,11 +228,28 @@ def _describe(s: Any) -> str:
     return f"a {s}"
 
 
+def _forbidden(e: Any) -> str | None:
+    """Why ``e`` cannot be proven about, or None: Floats, infinities, nan, AccumBounds,
+    non-commutative symbols, matrix expressions, symbols that may be infinite."""
+    if not isinstance(e, sympy.Basic):
+        return f"{e!r} is not a sympy expression"
+    if e.has(sympy.Float):
+        return f"a Float in {e}: proofs are exact"
+    if e.has(sympy.oo, -sympy.oo, sympy.zoo, sympy.nan) or e.atoms(sympy.AccumBounds):
+        return f"{e} is not finite (oo, zoo, nan or AccumBounds; a division by 0?)"
+    if isinstance(e, sympy.MatrixBase) or e.atoms(sympy.MatrixExpr) or isinstance(e, sympy.MatrixExpr):
+        return f"{e} is a matrix expression: prove its components"
+    if any(a.is_commutative is False for a in e.atoms()) or any(
+            f.is_commutative is False for f in e.atoms(sympy.Function)):
+        return f"{e} is not commutative: quaternions are proven by their components"
+    if any(s.is_finite is False or s.is_infinite for s in e.free_symbols):
+        return f"{e} has a symbol that may be infinite"
+    return None
+
+
 def _refuse_unsupported(e: Any) -> None:
     """TypeError for what the proof engine does not model (non-commuting symbols, matrix expressions),
     ValueError for values that are not finite numbers (oo, zoo from a division by 0, nan)."""
-    from .kernel import _forbidden
-
     why = _forbidden(e)
     if why is None:
         return
@@ -201,36 +258,58 @@ def _refuse_unsupported(e: Any) -> None:
     raise ValueError(f"prove_zero: {why}")
 
 
-def _declared(exprs: Iterable[Any]) -> tuple:
-    """Declared assumptions of the symbols and undefined functions in ``exprs`` that sympy may use
-    (signs, integrality …), as text: ``r > 0``, ``n even``, ``f(t) > 0``, ``w ∈ ℂ`` (not declared real)."""
+def _names(exprs: Iterable[Any]) -> list:
     from sympy.core.function import AppliedUndef
 
     names: set = set()
     for e in exprs:
         e = sympy.sympify(e)
         names |= e.free_symbols | e.atoms(AppliedUndef)
+    return sorted(names, key=sympy.default_sort_key)
+
+
+def _refuse_assumptions(exprs: Iterable[Any]) -> None:
+    """ValueError naming a declared assumption the kernel does not understand (polar, extended_*, zero …)."""
+    from .kernel import refused_assumption
+
+    for s in _names(exprs):
+        why = refused_assumption(s)
+        if why:
+            raise ValueError(f"prove_zero: {why} (refused: the proof could not state what it uses)")
+
+
+def _declared(exprs: Iterable[Any]) -> tuple:
+    """Every declared assumption of the symbols and undefined functions in ``exprs`` that the kernel may use,
+    as text: ``r > 0``, ``n even``, ``f(t) > 0``, ``w ∈ ℂ`` (not declared real), and ``f is C²`` when a
+    mixed partial derivative is read with its variables sorted."""
+    from .kernel import declared_facts
+
     out = []
-    for s in sorted(names, key=sympy.default_sort_key):
-        facts = []
-        if s.is_positive:
-            facts.append(f"{s} > 0")
-        elif s.is_negative:
-            facts.append(f"{s} < 0")
-        elif s.is_nonnegative:
-            facts.append(f"{s} ≥ 0")
-        elif s.is_nonpositive:
-            facts.append(f"{s} ≤ 0")
-        elif s.is_nonzero and s.is_real:
-            facts.append(f"{s} ≠ 0")
-        for fact in ("prime", "even", "odd", "integer", "rational", "irrational", "imaginary"):
-            if getattr(s, f"is_{fact}"):
-                facts.append(f"{s} {fact}" if fact != "integer" else f"{s} ∈ ℤ")
-                if fact in ("prime", "even", "odd", "integer"):
-                    break
-        if not s.is_real and not s.is_imaginary:
-            facts.append(f"{s} ∈ ℂ")
-        out += facts
+    exprs = [sympy.sympify(e) for e in exprs]
+    for s in _names(exprs):
+        facts = declared_facts(s)
+        shown = []
+        for fact, t in (("positive", "{} > 0"), ("negative", "{} < 0"), ("nonnegative", "{} ≥ 0"),
+                        ("nonpositive", "{} ≤ 0")):
+            if fact in facts:
+                shown.append(t.format(s))
+                break
+        else:
+            if "nonzero" in facts:
+                shown.append(f"{s} ≠ 0")
+        for fact, t in (("even", "{} even"), ("odd", "{} odd"), ("integer", "{} ∈ ℤ"), ("rational", "{} ∈ ℚ")):
+            if fact in facts:
+                shown.append(t.format(s))
+                break
+        if "real" not in facts:
+            shown.append(f"{s} ∈ ℂ")
+        elif not shown and isinstance(s, sympy.Symbol) is False:
+            pass
+        out += shown
+    mixed = sorted({str(d.expr.func) for e in exprs for d in e.atoms(sympy.Derivative)
+                    if isinstance(d.expr, sympy.core.function.AppliedUndef)
+                    and len({v for v, _ in d.variable_count}) > 1}, key=str)
+    out += [f"{f} is C² (assumed: its mixed partial derivatives commute)" for f in mixed]
     return tuple(out)
 
 
@@ -239,7 +318,7 @@ _POINTS: dict = {}
 
 
 def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, claim: str | None = None,
-               _stated: Sequence[Any] = ()) -> Proof:
+               _stated: Sequence[Any] = (), _sides: tuple = ()) -> Proof:
     """Prove ``expr ≡ 0`` (every component) under the assumptions ``given``.
 
     Parameters
@@ -298,6 +377,7 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
     refuse_floats(parts, "the claim")
     for e in parts + constraints:
         _refuse_unsupported(e)
+    _refuse_assumptions(parts + constraints + [r.symbol for r in ranges] + list(_stated))
     label = claim or "expression ≡ 0"
     search = Search(constraints, ranges)
     key = (tuple(constraints), tuple(ranges))
@@ -307,12 +387,23 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
         shown = "; ".join(g.text for g in given)
         raise ValueError(f"assumptions could not be shown satisfiable: no exact real point found for {shown}")
     declared = _declared(parts + constraints + list(_stated))
+    shape = _shape_of(expr)
+    if all(e is sympy.S.Zero for e in parts):
+        return Proof(label, given, list(parts), shape, declared=declared, _claimed=tuple(parts), status="TRIVIAL",
+                     reason="sympy built every component as 0: nothing was checked")
     outcomes = [search.component(e) for e in parts]
     residuals = [o.residual if o.residual is not None else o.result for o in outcomes]
-    shape = _shape_of(expr)
+    sides = _sides if _sides else (parts, [sympy.S.Zero] * len(parts))
     if not all(o.proven for o in outcomes):
+        refuted = _refute(search, parts, sides)
+        if refuted is not None:
+            return Proof(label, given, residuals, shape, declared=declared, _claimed=tuple(parts), status="REFUTED",
+                         counterexample=refuted, reason="a counterexample: the assumptions hold at this exact point "
+                         "and the two sides differ (checked by the kernel with rigorous intervals)")
         return Proof(label, given, residuals, shape, declared=declared, _claimed=tuple(parts),
-                     reason="no certificate: the reduced numerator is not in the ideal of the assumptions")
+                     reason="undecided: no certificate (the reduced numerator is not in the ideal of the "
+                            "assumptions) and no counterexample found; corroborate it numerically with "
+                            "quatsym.verify.witness")
     conditions = search.conditions(outcomes)
     kept = [c for c in conditions if c.dismissal is None]
     kept_exprs = tuple(c.expr for c in kept)
@@ -338,23 +429,71 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
     try:
         check(cert)
     except CertificateError as exc:
+        refuted = _refute(search, parts, sides)
+        if refuted is not None:
+            return Proof(label, given, residuals, shape, declared=declared, _claimed=tuple(parts), status="REFUTED",
+                         counterexample=refuted, reason="a counterexample: the assumptions hold at this exact point "
+                         "and the two sides differ (checked by the kernel with rigorous intervals)")
         return Proof(label, given, residuals, shape, conditions=kept_exprs, declared=declared, _claimed=tuple(parts),
-                     reason=f"the kernel rejected the search's certificate: {exc}")
-    return Proof(label, given, [sympy.S.Zero] * len(parts), shape, cert, kept_exprs, declared, None, cert,
-                 tuple(parts))
+                     reason=f"undecided: the kernel rejected the search's certificate ({exc}) and no counterexample "
+                            f"was found; corroborate it numerically with quatsym.verify.witness")
+    proof = Proof(label, given, [sympy.S.Zero] * len(parts), shape, cert, kept_exprs, declared, None, cert,
+                  tuple(parts), status="PROVEN")
+    _export(proof)
+    return proof
+
+
+#: Set to a directory: every PROVEN verdict writes its Coq file there (tests/test_proof.py compiles them).
+COQ_DIR_VARIABLE = "QUATSYM_COQ_DIR"
+
+
+def _export(proof: Proof) -> None:
+    import hashlib
+    import os
+    from pathlib import Path
+
+    where = os.environ.get(COQ_DIR_VARIABLE)
+    if not where:
+        return
+    text_v = proof.to_coq()
+    name = "claim_" + hashlib.sha256(text_v.encode()).hexdigest()[:16] + ".v"
+    Path(where).mkdir(parents=True, exist_ok=True)
+    (Path(where) / name).write_text(text_v, encoding="utf-8")
+
+
+def _refute(search: Search, parts: Sequence[Any], sides: tuple, tries: int = 3) -> tuple | None:
+    """A counterexample: an exact point of the assumptions where some component's sides differ, as decided by
+    the kernel (:func:`~quatsym.verify.kernel.check_counterexample`); None if none is found."""
+    from .kernel import check_counterexample, value_text
+
+    seen: set = set()
+    for k in range(tries):
+        point = search.point(extra=list(parts), attempts=8, skip=8 * k)
+        if point is None or point in seen:
+            continue
+        seen.add(point)
+        cert = Certificate(tuple(search.constraints), tuple(search.ranges), (), (), point)
+        for j, (lhs, rhs) in enumerate(zip(*sides, strict=True)):
+            if parts[j] is sympy.S.Zero:
+                continue
+            try:
+                a, b = check_counterexample(cert, lhs, rhs)
+            except CertificateError:
+                continue
+            return (point, j, value_text(a), value_text(b))
+    return None
 
 
 def _point_with(search: Search, key: tuple, kept: list) -> tuple | None:
     """A point of the assumptions where every kept condition is nonzero: the cached one if it works."""
-    from .kernel import _check_point
+    from .kernel import check_point
 
     if not kept:
         return _POINTS[key]
     candidate = _extend(search, _POINTS[key], kept)
     if candidate is not None:
         try:
-            _check_point(Certificate(tuple(search.constraints), tuple(search.ranges), (), tuple(kept), candidate),
-                         kept)
+            check_point(Certificate(tuple(search.constraints), tuple(search.ranges), (), tuple(kept), candidate))
             return candidate
         except CertificateError:
             pass
@@ -415,7 +554,7 @@ def prove_equal(lhs: Any, rhs: Any, given: Iterable[Constraint | AngleRange] = (
         diff = sympy.Matrix(*lhs.shape, diff)
     elif len(diff) == 1 and s1 == "scalar":
         diff = diff[0]
-    return prove_zero(diff, given, claim=claim or "lhs ≡ rhs", _stated=a + b)
+    return prove_zero(diff, given, claim=claim or "lhs ≡ rhs", _stated=a + b, _sides=(a, b))
 
 
 __all__ += ["condition_text", "equation_text"]

@@ -1,7 +1,9 @@
 """The untrusted half of the proof engine: finding a certificate for the kernel.
 
 Nothing here is trusted: :mod:`quatsym.verify.kernel` re-checks everything it
-produces.  For each component of a claim the search
+produces, on its own terms (it re-reads every expression and redoes every
+rewrite; where sympy's evaluation changed a term in a way the kernel's exact
+rules do not, the certificate is rejected and the claim stays unproven).  For each component of a claim the search
 
 1. applies the :class:`~quatsym.verify.AngleRange` rewrites it can
    (``|θ| → θ``, ``|sin θ| → sin θ``, ``atan2(k sin θ, k cos θ) → θ``) and
@@ -40,12 +42,9 @@ from sympy.polys.monomials import monomial_div, monomial_lcm
 from sympy.polys.rings import PolyElement
 
 from .assumptions import AngleRange
-from .kernel import (
+from .kernel import CertificateError, Condition, Relation, Rewrite
+from .polyview import (
     Algebra,
-    CertificateError,
-    Condition,
-    Relation,
-    Rewrite,
     apply_rewrite,
     denominators,
     is_declared_positive,
@@ -414,7 +413,7 @@ class Search:
 
     def component(self, e: sympy.Expr) -> Outcome:
         """Search a certificate of ``e = 0``."""
-        out = Outcome(claim=e, rewrites=[], result=e, trees=[e])
+        out = Outcome(claim=e, rewrites=[], result=_sorted_partials(e), trees=[e])
         self._range_rewrites(out)
         for _ in range(4):
             changed = self._normalize_arguments(out)
@@ -491,7 +490,7 @@ class Search:
 
     def _range_keeping_from_zero(self, d: sympy.Expr) -> int | None:
         """The index of an AngleRange that keeps d (θ, |θ|, sin θ, |sin θ|) away from 0, if any."""
-        from .kernel import _strictly_within
+        from .polyview import strictly_within as _strictly_within
 
         inner = d.args[0] if isinstance(d, sympy.Abs) else d
         for k, rng in enumerate(self.ranges):
@@ -517,16 +516,16 @@ class Search:
     # ---- a point where the assumptions hold --------------------------------
 
     def point(self, conditions: Sequence[Condition] = (), extra: Iterable[Any] = (),
-              attempts: int = 48) -> tuple | None:
+              attempts: int = 48, skip: int = 0) -> tuple | None:
         """Exact values for the variables of the assumptions (and ``conditions``) satisfying them, or None."""
-        from .kernel import Certificate, CertificateError, _check_point
+        from .kernel import Certificate, CertificateError, check_point
 
         exprs = list(self.constraints) + [r.symbol for r in self.ranges] + [c.expr for c in conditions]
         exprs += list(extra)
         variables = _variables(exprs)
         trig = _trig_variables(exprs)
         ranged = {r.symbol: r for r in self.ranges}
-        for seed in range(attempts):
+        for seed in range(skip, skip + attempts):
             rng = random.Random(seed)
             sparsity = (0.0, 0.4, 0.7)[seed % 3]  # zeros satisfy many constraints at once
             assign = _attempt(self.constraints, variables, trig, ranged, rng, sparsity)
@@ -535,11 +534,24 @@ class Search:
             cert = Certificate(tuple(self.constraints), tuple(self.ranges), (), tuple(conditions),
                                tuple(sorted(assign.items(), key=lambda kv: sympy.default_sort_key(kv[0]))))
             try:
-                _check_point(cert, list(conditions))
+                check_point(cert)
             except CertificateError:
                 continue
             return cert.point
         return None
+
+
+def _sorted_partials(e: Any) -> Any:
+    """``e`` with the variables of each derivative of an undefined function in the order of its arguments
+    (the kernel reads mixed partials that way: it assumes they commute, and the verdict says so)."""
+    swap = {}
+    for d in e.atoms(sympy.Derivative):
+        f = d.expr
+        if isinstance(f, AppliedUndef) and all(v in f.args for v, _ in d.variable_count):
+            order = sorted(d.variable_count, key=lambda vc: f.args.index(vc[0]))
+            if list(order) != list(d.variable_count):
+                swap[d] = sympy.Derivative(f, *order)
+    return e.xreplace(swap) if swap else e
 
 
 # --------------------------------------------------------------------------
@@ -624,7 +636,7 @@ def _substitute(e: Any, assign: dict) -> Any:
 
 def _real_roots(poly_expr: Any, x: Any) -> list | None:
     """Exact real roots of a polynomial of degree ≤ 2 in x (None if it is not one)."""
-    from .kernel import sign_of_number
+    from .polyview import sign_of_number
 
     try:
         P = sympy.Poly(poly_expr, x)
@@ -679,7 +691,7 @@ def _zero_cover(g: Any, free: list, ranged: dict, assign: dict, rng: random.Rand
 def _attempt(constraints: list, variables: list, trig: set, ranged: dict, rng: random.Random,
              sparsity: float = 0.0) -> dict | None:
     """One greedy try: for each constraint fix its other variables, solve for one exactly."""
-    from .kernel import sign_of_number
+    from .polyview import sign_of_number
 
     assign: dict = {}
     order = sorted(range(len(constraints)), key=lambda i: (len(_variables([constraints[i]])), i))
