@@ -127,7 +127,7 @@ def test_help_is_plain_text_and_states_the_pass_rule(args, capsys):
     if args == ["verify"]:
         flat = " ".join(text.split())
         assert cli.PASS_RULE in flat
-        assert "NOT PROVEN" in flat and "shows-failure" in flat
+        assert "NOT PROVEN" in flat and "REFUTED" in flat and "TRIVIAL" in flat and "shows-failure" in flat
 
 
 def test_a_failing_verdict_names_the_cell_that_printed_it(tmp_path, capsys):
@@ -136,8 +136,8 @@ def test_a_failing_verdict_names_the_cell_that_printed_it(tmp_path, capsys):
     nbformat.write(runner.execute(nb, cwd=tmp_path), path)
     assert cli.main(["verify", str(path)]) == 1
     out = capsys.readouterr().out
-    assert "    code cell 2 of 2 `qs.prove_zero(x, claim='x = 0')`: printed NOT PROVEN\n" in out
-    assert "claims 0 proven, 1 not proven" in out
+    assert "    code cell 2 of 2 `qs.prove_zero(x, claim='x = 0')`: printed REFUTED\n" in out
+    assert "claims 0 proven, 0 trivial (built as 0 = 0, not counted as proven), 0 not proven, 1 refuted" in out
     nb.cells[1].metadata["tags"] = [runner.SHOWS_FAILURE]
     nbformat.write(runner.execute(nb, cwd=tmp_path), path)
     assert cli.main(["verify", str(path)]) == 0

@@ -31,7 +31,11 @@ def test_exp_of_real_quaternion_is_real_exponential():
 def test_exp_matches_polar_form_with_spherical_axis():
     v = qs.unit_vector(phi, psi)
     w = Quaternion(0, theta * v.b, theta * v.c, theta * v.d)
-    assert qs.prove_equal(qs.exp(w), qs.polar(theta, v))
+    # qs.exp reduces |θv| to |θ| for the unit axis itself: the two agree as expressions (the proof
+    # engine calls such a claim TRIVIAL, so it is compared exactly instead) ...
+    assert qs.exp(w) == qs.polar(theta, v)
+    # ... and that result is unit, a claim the kernel checks (sin² + cos² = 1 twice)
+    assert qs.prove_zero(qs.norm_squared(qs.exp(w)) - 1).verdict == "PROVEN"
 
 
 def test_exp_exact_values():

@@ -45,12 +45,29 @@ def test_changed_output_is_a_mismatch(executed, tmp_path):
     assert not report.ok and report.mismatched == [1]
 
 
-def test_not_proven_verdict_fails_the_notebook(tmp_path):
+def test_refuted_verdict_fails_the_notebook(tmp_path):
     nb = _notebook("import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\nqs.prove_zero(x)")
     path = tmp_path / "false_claim.ipynb"
     nbformat.write(runner.execute(nb, cwd=tmp_path), path)
     report = runner.check_notebook(path)
+    assert report.verdicts["refuted"] == 1 and report.verdicts["proven"] == 0 and not report.ok
+
+
+def test_not_proven_verdict_fails_the_notebook(tmp_path):
+    # Γ(x + 1) = xΓ(x) is true, but beyond the engine: undecided, and that fails a notebook too
+    nb = _notebook("import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\nqs.prove_zero(sp.gamma(x + 1) - x * sp.gamma(x))")
+    path = tmp_path / "undecided.ipynb"
+    nbformat.write(runner.execute(nb, cwd=tmp_path), path)
+    report = runner.check_notebook(path)
     assert report.verdicts["not_proven"] == 1 and not report.ok
+
+
+def test_a_trivial_verdict_is_counted_apart_and_does_not_fail(tmp_path):
+    nb = _notebook("import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\nqs.prove_zero(x / x - 1)")
+    path = tmp_path / "trivial.ipynb"
+    nbformat.write(runner.execute(nb, cwd=tmp_path), path)
+    report = runner.check_notebook(path)
+    assert report.verdicts["trivial"] == 1 and report.verdicts["proven"] == 0 and report.ok, report
 
 
 def test_find_notebooks_sorted(tmp_path):
@@ -197,7 +214,7 @@ def test_a_cell_tagged_shows_failure_may_print_a_false_claim(tmp_path):
     source = "import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\nqs.prove_zero(x, claim='x = 0')"
     report = _run_cell(tmp_path, source, tags=[runner.SHOWS_FAILURE])
     assert report.ok, report
-    assert report.shown_failures == 1 and report.verdicts["not_proven"] == 0 and report.failing == {}
+    assert report.shown_failures == 1 and report.verdicts["refuted"] == 0 and report.failing == {}
     assert not _run_cell(tmp_path, source).ok  # the same cell untagged fails
 
 

@@ -276,6 +276,8 @@ def _status(report: Any) -> tuple[str, bool]:
         problems.append(f"{_label(report, i)} printed {' and '.join(names)}")
     if not failing and v.get("not_proven"):
         problems.append(f"{v['not_proven']} claim(s) NOT PROVEN")
+    if not failing and v.get("refuted"):
+        problems.append(f"{v['refuted']} claim(s) REFUTED")
     if not failing and v.get("witness_failed"):
         problems.append(f"{v['witness_failed']} witness(es) FAILED")
     if not failing and v.get("bound_exceeded"):

@@ -5,7 +5,7 @@ with nbclient, one kernel per notebook and ``--jobs`` notebooks at a time (one
 per core by default), prints one line per notebook in notebook order and a
 summary, and exits 1 if any notebook fails (:data:`PASS_RULE`: a cell error,
 an output that differs from the stored one, a stored problem, a notebook never
-executed, or a printed ``NOT PROVEN`` / ``FAILED`` / ``NOT below`` verdict
+executed, or a printed ``NOT PROVEN`` / ``REFUTED`` / ``FAILED`` / ``NOT below`` verdict
 outside a cell tagged ``shows-failure``).  A failure names the cell as a
 reader finds it (``code cell 25 of 40`` and its first source line) and shows
 the error without terminal colours; a stale output is shown as a short unified
@@ -54,8 +54,8 @@ MAX_DIFFS = 5
 PASS_RULE = (
     "A notebook passes when every code cell runs without error, every cell's text output equals "
     "the stored one (after notebooks/sanitize.cfg masks addresses and timings), the stored notebook "
-    "was fully executed and stores no error, and no cell prints a failing verdict: NOT PROVEN "
-    "(a proof), FAILED (a witness) or NOT below (a bound, quatsym.bound). A cell that shows a "
+    "was fully executed and stores no error, and no cell prints a failing verdict: NOT PROVEN or "
+    "REFUTED (a proof; TRIVIAL is reported, not failed, and not counted as proven), FAILED (a witness) or NOT below (a bound, quatsym.bound). A cell that shows a "
     "false claim on purpose carries the cell tag 'shows-failure': its failing verdicts are counted "
     "apart and do not fail the notebook, but a tagged cell that prints none fails it. "
     "Exit status: 0 when every notebook passes, 1 otherwise, 2 for a usage error."
@@ -177,7 +177,9 @@ def report_lines(k: int, total: int, rep: runner.NotebookReport) -> list[str]:
         f"[{k}/{total}] {rep.path.name} ... {status} ({rep.seconds:.1f} s; "
         f"{rep.matched} of {plural(rep.cells, 'code cell')} match" + ("es" if rep.cells == 1 else "")
         + (" before the error" if rep.error_cell is not None else "")
-        + f"; {v.get('proven', 0)} proven, {v.get('witnessed', 0)} witnessed{shown_failures})"
+        + f"; {v.get('proven', 0)} proven"
+        + (f", {v['trivial']} trivial" if v.get("trivial") else "")
+        + f", {v.get('witnessed', 0)} witnessed{shown_failures})"
     ]
     again = f"run `quatsym execute {shlex.quote(str(rep.path))}` first"
     if rep.never_executed and len(rep.never_executed) == rep.code_cells:
@@ -257,7 +259,7 @@ def _verify(args: argparse.Namespace) -> int:
         on_done=_in_order(progress, lambda k, rep: report_lines(k, len(notebooks), rep)),
     )
     progress.clear()
-    kinds = ("proven", "not_proven", "witnessed", "witness_failed", "bound_exceeded")
+    kinds = ("proven", "trivial", "not_proven", "refuted", "witnessed", "witness_failed", "bound_exceeded")
     totals = {key: sum(r.verdicts.get(key, 0) for r in reports) for key in kinds}
     book_error = None
     if args.book:
@@ -277,7 +279,8 @@ def _verify(args: argparse.Namespace) -> int:
     print(
         f"summary: {plural(len(reports), 'notebook')} run, {passed} passed, {failed} failed; "
         f"code cells {checks_ok} matched, {checks_bad} differed; "
-        f"claims {totals['proven']} proven, {totals['not_proven']} not proven; "
+        f"claims {totals['proven']} proven, {totals['trivial']} trivial (built as 0 = 0, not counted as proven), "
+        f"{totals['not_proven']} not proven, {totals['refuted']} refuted; "
         f"witnesses {totals['witnessed']} passed, {totals['witness_failed']} failed; "
         + (f"bounds {totals['bound_exceeded']} NOT below their limit; " if totals["bound_exceeded"] else "")
         + f"{elapsed:.1f} s"

@@ -8,7 +8,7 @@ order of the notebooks.  A notebook *passes* (:attr:`NotebookReport.ok`) when
 every code cell runs without error, every cell's text output, after the same
 sanitizing as nbval's (``notebooks/sanitize.cfg``), equals the stored one, the
 stored notebook has no problems (:func:`stored_problems`) and no never-executed
-cells, and no cell printed a failing verdict: ``NOT PROVEN`` (a
+cells, and no cell printed a failing verdict: ``NOT PROVEN`` or ``REFUTED`` (a
 :class:`quatsym.verify.Proof`), ``FAILED`` (a :class:`quatsym.verify.Witness`)
 or a bound that does not hold (``NOT below``, :func:`quatsym.bound`).  A cell
 that shows a false claim on purpose is tagged ``shows-failure``
@@ -83,13 +83,20 @@ COMPARED = ("text/plain", "text/latex", "text/markdown", "text/html")
 _VERDICTS = {
     "proven": re.compile(r"^PROVEN: ", re.M),
     "not_proven": re.compile(r"^NOT PROVEN: ", re.M),
+    "refuted": re.compile(r"^REFUTED: ", re.M),
+    "trivial": re.compile(r"^TRIVIAL: ", re.M),
     "witnessed": re.compile(r"^WITNESSED: ", re.M),
     "witness_failed": re.compile(r"^FAILED: ", re.M),
     "bound_exceeded": re.compile(re.escape(EXCEEDED)),
 }
 
 #: The verdicts that fail a notebook, with how a report names them.
-FAILING_VERDICTS = {"not_proven": "NOT PROVEN", "witness_failed": "FAILED", "bound_exceeded": EXCEEDED}
+FAILING_VERDICTS = {
+    "not_proven": "NOT PROVEN",
+    "refuted": "REFUTED",
+    "witness_failed": "FAILED",
+    "bound_exceeded": EXCEEDED,
+}
 
 #: The cell tag of a cell that shows a failing verdict on purpose (a false claim refuted).
 SHOWS_FAILURE = "shows-failure"
