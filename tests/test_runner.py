@@ -55,7 +55,8 @@ def test_refuted_verdict_fails_the_notebook(tmp_path):
 
 def test_not_proven_verdict_fails_the_notebook(tmp_path):
     # Γ(x + 1) = xΓ(x) is true, but beyond the engine: undecided, and that fails a notebook too
-    nb = _notebook("import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\nqs.prove_zero(sp.gamma(x + 1) - x * sp.gamma(x))")
+    nb = _notebook("import quatsym as qs, sympy as sp\nx = sp.Symbol('x')\n"
+                   "qs.prove_zero(sp.gamma(x + 1) - x * sp.gamma(x))")
     path = tmp_path / "undecided.ipynb"
     nbformat.write(runner.execute(nb, cwd=tmp_path), path)
     report = runner.check_notebook(path)

@@ -38,8 +38,8 @@ import numpy as np
 import sympy
 from sympy.algebras.quaternion import Quaternion
 
-from ..bounds import bound as format_bound
 from ..algebra import components
+from ..bounds import bound as format_bound
 from .proof import _flatten
 
 __all__ = [
