@@ -21,9 +21,15 @@ html_title = "quatsym — worked solutions"
 extensions = [
     "myst_nb",  # notebooks (and markdown pages) through MyST
     "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",  # the tables of the API overview (no generated stub pages)
     "sphinx.ext.mathjax",
     "numpydoc",  # the docstrings' Parameters / Returns / Examples sections
+    "sphinx_copybutton",  # a copy button on each code cell and example
+    "sphinxcontrib.bibtex",  # the references page, from references.bib
 ]
+
+# Every cross-reference must resolve (with -W, one that does not fails the build).
+nitpicky = True
 
 # ---------------------------------------------------------------- notebooks
 # The pages show the notebooks exactly as `quatsym verify` executed them: never re-run.
@@ -50,6 +56,17 @@ autodoc_typehints = "none"
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
+autosummary_generate = False
+
+# ---------------------------------------------------------------- references, glossary
+bibtex_bibfiles = ["references.bib"]
+bibtex_default_style = "plain"
+
+# ---------------------------------------------------------------- copy buttons
+# Copy the code, not the prompts or the doctest output.
+copybutton_prompt_text = r">>> |\.\.\. "
+copybutton_prompt_is_regexp = True
+copybutton_only_copy_prompt_lines = True
 
 # ---------------------------------------------------------------- the theme
 html_theme = "sphinx_book_theme"
@@ -79,3 +96,56 @@ def setup(app):
         lines[:] = literal_bars(lines)
 
     app.connect("autodoc-process-docstring", escape_bars, priority=600)  # after numpydoc (500)
+
+    # A reference to a re-exported name (qs.slerp, quatsym.witness) or a bare name of the
+    # package resolves to the one entry, in the module that defines it.
+    from quatsym.tools.book import canonical_name
+
+    def resolve_alias(app, env, node, contnode):
+        if node.get("refdomain") != "py":
+            return None
+        target = canonical_name(node["reftarget"], node.get("py:module"))
+        if target is None or target == node["reftarget"]:
+            return None
+        py = env.get_domain("py")
+        for reftype in (node["reftype"], "obj"):
+            found = py.resolve_xref(env, node["refdoc"], app.builder, reftype, target, node, contnode)
+            if found is not None:
+                return found
+        return None
+
+    app.connect("missing-reference", resolve_alias)
+    app.connect("warn-missing-reference", pending_nitpicks)
+
+
+# ---------------------------------------------------------------- TEMPORARY (issue 19)
+# The docstrings of these modules were being rewritten in parallel when the reference became
+# nitpicky; their unresolved references are listed, with the fix for each, in the notes of
+# issue 19 (issue19_remaining.md). Until they are fixed, an unresolved reference *in their
+# docstrings* is not a warning; every other page and module is nitpicky. Remove this list and
+# pending_nitpicks (and its connect above) once the list is empty.
+PENDING_NITPICK_MODULES = {
+    "quatsym", "quatsym.blend", "quatsym.interpolation", "quatsym.kinds", "quatsym.numeric",
+    "quatsym.interop", "quatsym.circle", "quatsym.bezier", "quatsym.verify",
+    "quatsym.verify.assumptions", "quatsym.verify.kernel", "quatsym.verify.proof",
+    "quatsym.verify.refusal", "quatsym.verify.search", "quatsym.verify.witness",
+}
+
+
+def pending_nitpicks(app, domain, node):
+    """True (no warning) for an unresolved reference inside a docstring of a pending module.
+
+    QUATSYM_NITPICK_ALL=1 in the environment shows them all (the list for the later pass)."""
+    import os
+    import sys
+
+    source = node.source or ""
+    if os.environ.get("QUATSYM_NITPICK_ALL"):
+        return None
+    if "<autosummary>" in source:  # a docstring's first sentence, in a table of its module
+        return True if node.get("py:module") in PENDING_NITPICK_MODULES else None
+    if ":docstring of " not in source:
+        return None
+    documented = source.rsplit(":docstring of ", 1)[1]
+    modules = [m for m in sys.modules if m.startswith("quatsym") and (documented + ".").startswith(m + ".")]
+    return True if modules and max(modules, key=len) in PENDING_NITPICK_MODULES else None

@@ -1,4 +1,4 @@
-"""Quaternion algebra over :class:`sympy.algebras.quaternion.Quaternion`.
+"""Quaternion algebra over sympy's ``sympy.algebras.quaternion.Quaternion``.
 
 Conventions, stated once for the whole package:
 

@@ -187,6 +187,11 @@ class RandomCircleTriples(Sampler):
         )
 
     def draw(self, rng: np.random.Generator, n: int) -> NDArray[np.float64]:
+        """``n`` rows of 14 numbers: a center C, an orthonormal pair e₁, e₂ ⊥ C, and the angles a₁, a₂.
+
+        The circle is C + r(cos a e₁ + sin a e₂), r = √(1 − |C|²); q₀ is at a = 0, q₁ and q₂ at a₁
+        and a₂ (:meth:`RandomCircleTriples.points` makes the three points of each row).
+        """
         c = rng.standard_normal((n, 4))
         c *= rng.uniform(0, self.max_center, (n, 1)) / np.linalg.norm(c, axis=1, keepdims=True)
         frame = np.linalg.qr(np.concatenate([c[:, :, None], rng.standard_normal((n, 4, 2))], axis=2))[0]
@@ -211,7 +216,7 @@ class RandomCircleTriples(Sampler):
 
     @staticmethod
     def points(rows: ArrayLike) -> tuple[NDArray[np.float64], ...]:
-        """(q0, q1, q2), arrays (n, 4), from rows drawn by :meth:`draw`."""
+        """(q0, q1, q2), arrays (n, 4), from rows drawn by :meth:`RandomCircleTriples.draw`."""
         rows = np.asarray(rows, dtype=float)
         c, e1, e2 = rows[:, 0:4], rows[:, 4:8], rows[:, 8:12]
         r = np.sqrt(1 - np.sum(c * c, axis=1))[:, None]

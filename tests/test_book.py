@@ -22,13 +22,16 @@ from markdown_it import MarkdownIt
 import quatsym
 from quatsym.tools import book
 from quatsym.tools.book import (
+    API_GROUPS,
     FOLDED_PARTS,
     MATHJAX_PATH,
     BookBuildError,
     BookEntry,
     api_page,
+    api_pages,
     book_order,
     build_book,
+    canonical_name,
     fold_parts,
     index_entries,
     index_page,
@@ -38,6 +41,7 @@ from quatsym.tools.book import (
     notebook_title,
     prepare_notebook,
     readme_descriptions,
+    run_info,
 )
 from quatsym.tools.runner import NotebookReport, execute, find_notebooks
 
@@ -248,11 +252,23 @@ def test_index_page_lines_count_and_toctree():
         BookEntry("00_a.ipynb", "00_a.html", "the $a$ case", "verified in this run", True),
         BookEntry("01_b.ipynb", "01_b.html", "the b case", "FAILED (error: *x*)", False),
     ]
-    page = index_page(entries)
+    run = {"date": "2026-12-19 00:00 UTC", "commit": "0123abc", "python": "CPython 3.11.2", "platform": "Linux-6"}
+    page = index_page(entries, run=run)
     assert "2 notebooks, **1 verified in this run** by `quatsym verify`, 1 not." in page
-    assert "- [`01_b`](01_b.ipynb) — the b case — **FAILED \\(error\\: \\*x\\*\\)**" in page
-    toctree = page.split("```{toctree}")[1]
-    assert toctree.split("\n\n", 1)[1].split("```")[0].split() == ["00_a", "01_b"]
+    assert "The run: 2026\\-12\\-19 00\\:00 UTC, commit `0123abc`, CPython 3\\.11\\.2 on Linux\\-6." in page
+    assert "- [01_b](01_b.ipynb) — the b case — **FAILED \\(error\\: \\*x\\*\\)**" in page
+    for part in ("**Answer**", "**Solution**", "**Checks**", "{term}`PROVEN`", "{term}`WITNESSED`"):
+        assert part in page
+    notebooks, reference = page.split("```{toctree}")[1:]
+    assert notebooks.split("\n\n", 1)[1].split("```")[0].split() == ["00_a", "01_b"]
+    assert reference.split("\n\n", 1)[1].split("```")[0].split() == ["api/index", "glossary", "references"]
+    assert "api/index" not in index_page(entries, api=False) and "The run:" not in index_page(entries, api=False)
+
+
+def test_run_info_names_the_commit_of_a_checkout_and_says_when_there_is_none(tmp_path):
+    info = run_info()
+    assert re.fullmatch(r"[0-9a-f]{12}( \+ local changes)?", info["commit"]), info
+    assert run_info(tmp_path)["commit"] == "unknown (not a git checkout)"
 
 
 #: (docstring line, the line escaped) in order; None: left as it is.
@@ -275,18 +291,52 @@ def test_literal_bars_escapes_prose_only():
     assert literal_bars(lines) == [line if escaped is None else escaped for line, escaped in DOCSTRING_BARS]
 
 
-def test_api_page_documents_every_public_name_under_its_module():
-    page = api_page()
-    documented = re.findall(r"^\.\. (?:autoclass|autofunction|autodata|py:class):: (\S+)$", page, re.M)
-    short = [name.rsplit(".", 1)[-1] for name in documented]
-    assert sorted(short) == sorted(quatsym.__all__)
-    sections = dict(re.findall(r"^## `(\S+)`\n(.*?)(?=^## |\Z)", page, re.M | re.S))
-    assert ".. autoclass:: quatsym.CircularBlend" in sections["quatsym.blend"]
-    assert ".. autofunction:: quatsym.circle_through" in sections["quatsym.circle"]
-    assert ".. autodata:: quatsym.circle.CIRCLE_TOLERANCE" in sections["quatsym.circle"]
-    assert ".. py:class:: Quaternion" in sections["quatsym.algebra"]  # sympy's, not documented again
-    # quatsym.bezier is a module and a function: the module is not indexed twice.
-    assert ".. automodule:: quatsym.bezier\n   :no-members:\n   :no-index:" in page
+def test_api_pages_document_every_public_name_once_under_its_module():
+    pages = api_pages()
+    documented = [
+        name
+        for text in pages.values()
+        for name in re.findall(r"^\.\. (?:autoclass|autofunction|autodata|py:class):: (\S+)$", text, re.M)
+    ]
+    assert len(documented) == len(set(documented))  # each object has one entry
+    modules = [m for ms in API_GROUPS.values() for m in ms]
+    assert sorted(pages) == sorted(["api/index.md", *(f"api/{m}.md" for m in modules)])
+    for modname in modules:
+        text = pages[f"api/{modname}.md"]
+        assert text.startswith(f"# {modname}\n") and f".. automodule:: {modname}\n   :no-members:" in text
+        assert f"{{mod}}`{modname}`" in pages["api/index.md"]
+    # every name of quatsym.__all__ is documented on the page of the module that defines it
+    resolved = {canonical_name(f"quatsym.{n}") for n in quatsym.__all__}
+    in_pages = {f"quatsym.algebra.{n}" if n == "Quaternion" else n for n in documented}
+    assert resolved - in_pages == set()
+    assert ".. autoclass:: quatsym.blend.CircularBlend" in pages["api/quatsym.blend.md"]
+    assert ".. autodata:: quatsym.circle.CIRCLE_TOLERANCE" in pages["api/quatsym.circle.md"]
+    assert ".. py:class:: Quaternion" in pages["api/quatsym.algebra.md"]  # sympy's, not documented again
+    assert ".. autofunction:: quatsym.numeric.slerp" in pages["api/quatsym.numeric.md"]
+    assert "### From {mod}`quatsym.verify.proof`" in pages["api/quatsym.verify.md"]  # re-exports, by origin
+    assert api_page() == pages["api/index.md"]
+
+
+@pytest.mark.parametrize(
+    "target,module,expected",
+    [
+        ("qs.slerp", None, "quatsym.interpolation.slerp"),
+        ("qn.slerp", None, "quatsym.numeric.slerp"),
+        ("qm.rotation_angle", None, "quatsym.measures.rotation_angle"),
+        ("quatsym.witness", None, "quatsym.verify.witness.witness"),
+        ("~quatsym.CircularBlend.segment_expr", None, "quatsym.blend.CircularBlend.segment_expr"),
+        ("slerp", "quatsym.numeric", "quatsym.numeric.slerp"),
+        ("slerp", "quatsym.algebra", "quatsym.interpolation.slerp"),
+        ("quatsym.bezier", None, "quatsym.bezier.bezier"),  # the function quatsym re-exports, not the module
+        ("quatsym.verify.search", None, "quatsym.verify.search"),
+        ("quatsym.CIRCLE_TOLERANCE", None, "quatsym.circle.CIRCLE_TOLERANCE"),
+        ("numpy.ndarray", None, None),
+        ("quatsym.no_such_name", None, None),
+        ("qs.CircularBlend.no_such_method", None, None),
+    ],
+)
+def test_canonical_name_of_aliases_and_re_exports(target, module, expected):
+    assert canonical_name(target, module) == expected
 
 
 def test_mathjax_source_missing_package_says_how_to_install(monkeypatch):
@@ -378,8 +428,8 @@ def test_small_book_index_lines_and_counts(small_book):
     article = soup.select_one("article")
     assert "2 notebooks, 1 verified in this run by quatsym verify, 1 not." in text_of(article)
     lines = [text_of(li) for li in article.select("li")]
-    assert lines[0].startswith("01_small — proves") and lines[0].endswith("— verified in this run")
-    assert lines[1].startswith("02_stored — A small page — FAILED (error: DeadKernelError: kernel died")
+    assert lines[0].startswith("A small page — proves") and lines[0].endswith("— verified in this run")
+    assert lines[1].startswith("A small page — FAILED (error: DeadKernelError: kernel died")
     hrefs = [a["href"] for a in article.select("li a")]
     assert hrefs[:2] == ["01_small.html", "02_stored.html"]
 

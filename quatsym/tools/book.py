@@ -57,7 +57,12 @@ __all__ = [
     "literal_bars",
     "fold_parts",
     "prepare_notebook",
+    "run_info",
     "index_page",
+    "API_GROUPS",
+    "MODULE_ALIASES",
+    "canonical_name",
+    "api_pages",
     "api_page",
     "mathjax_source",
     "stage",
@@ -107,6 +112,8 @@ class BookEntry:
     title: str
     status: str
     ok: bool
+    #: The notebook's first heading (the link's text), "" when it has none.
+    heading: str = ""
 
 
 def book_order(name: str) -> tuple:
@@ -330,9 +337,10 @@ def index_entries(reports: Iterable[Any], readme: str = "") -> list[BookEntry]:
     entries = []
     for r in reports:
         path = Path(r.path)
-        title = described.get(path.name) or notebook_title(_notebook_of(r)) or path.stem
+        heading = notebook_title(_notebook_of(r)) or ""
+        title = described.get(path.name) or heading or path.stem
         status, ok = _status(r)
-        entries.append(BookEntry(path.name, path.stem + ".html", title, status, ok))
+        entries.append(BookEntry(path.name, path.stem + ".html", title, status, ok, heading))
     return entries
 
 
@@ -520,8 +528,105 @@ def prepare_notebook(report: Any, entry: BookEntry) -> Any:
     return nb
 
 
-def index_page(entries: Sequence[BookEntry], title: str = "quatsym — worked solutions", *, api: bool = True) -> str:
-    """The book's ``index.md``: how many notebooks were verified, one line per notebook, the toctree.
+def run_info(folder: Path | None = None) -> dict[str, str]:
+    """What the book says about the run its "verified" refers to: date, commit, Python, platform.
+
+    Parameters
+    ----------
+    folder : Path, optional
+        A folder of the checkout that was verified (default: the package's).
+
+    Returns
+    -------
+    dict
+        ``date`` (UTC, to the minute), ``commit`` (the short hash, ``+ local changes`` when the
+        work tree differs from it; ``unknown`` outside a git checkout), ``python`` and ``platform``.
+
+    Examples
+    --------
+    >>> info = run_info()
+    >>> sorted(info), info["date"].endswith("UTC")
+    (['commit', 'date', 'platform', 'python'], True)
+    """
+    import datetime
+    import platform
+
+    folder = Path(folder) if folder is not None else DOCS.parent
+    commit = "unknown (not a git checkout)"
+    try:
+        git = ["git", "-C", str(folder)]
+        head = subprocess.run([*git, "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True, timeout=30)
+        if head.returncode == 0:
+            commit = head.stdout.strip()
+            dirty = subprocess.run([*git, "status", "--porcelain", "--untracked-files=no"], capture_output=True,
+                                   text=True, timeout=30)
+            if dirty.returncode == 0 and dirty.stdout.strip():
+                commit += " + local changes"
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return {
+        "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
+        "commit": commit,
+        "python": f"{platform.python_implementation()} {platform.python_version()}",
+        "platform": platform.platform(terse=True),
+    }
+
+
+_ABOUT = """\
+quatsym is a set of worked solutions to MAT 351 Homework 6 — the exponential and logarithm of unit
+quaternions, slerp, Bézier and parabolic blends, and the circular blending method for interpolating
+rotations — in which every claim is checked by the computer. Each notebook states its results, derives
+them step by step with sympy, and then *checks* them: symbolic identities are proven by a search whose
+certificate a small kernel re-checks in exact arithmetic, floating-point evidence is gathered at seeded
+random points, and bad input is shown to be refused. The Python package behind the notebooks (`quatsym`,
+documented in the [API reference](api/index.md)) has an exact/symbolic path and a float twin of it."""
+
+_READING = """\
+## How to read a page
+
+Each worked solution has three parts:
+
+1. **Answer** — the results, with their exact conditions, shown in full.
+2. **Solution** — the derivation a student could write by hand, one displayed step at a time. Each
+   display is computed by a short code cell, folded under *Show the computation*: the page reads as a
+   text, and the code is one click away.
+3. **Checks** — the verdicts: general proofs, numeric witnesses, edge cases and refusals. Their code is
+   folded too (*Show the code of the check*); the verdict lines are the outputs.
+
+Each page can be downloaded as a notebook (the download button at the top) and run in Jupyter with
+quatsym installed."""
+
+_VERDICTS = """\
+## The verdicts
+
+{term}`PROVEN`
+: an identity holds under its stated assumptions; the proof's {term}`certificate` was accepted by the
+  kernel, and the verdict prints every {term}`side condition` it needs.
+
+{term}`NOT PROVEN`
+: the search found no certificate (with the reason); not a disproof.
+
+{term}`WITNESSED` / FAILED
+: a floating-point check at seeded random and special points held within its tolerance, or did not.
+  Evidence, never proof.
+
+{term}`REFUSED`
+: a function rejected bad input with the expected error, as documented.
+
+A page is *verified in this run* when its notebook executed, every output is the one stored in the
+repository, and no claim is NOT PROVEN and no witness FAILED. The {doc}`glossary` has the other terms."""
+
+_LOCAL = """\
+## Running it locally
+
+In a clone of the repository, `make verify` executes and checks every notebook and builds this book into
+`build/book/` (open `build/book/index.html`, or serve the folder); `make test` runs the test suite. The
+notebooks need Python 3.11 or later and the packages pinned in `constraints.txt`."""
+
+
+def index_page(entries: Sequence[BookEntry], title: str = "quatsym — worked solutions", *, api: bool = True,
+               run: dict[str, str] | None = None) -> str:
+    """The book's ``index.md``: what quatsym is, the run, one line per notebook, how to read a page.
 
     Parameters
     ----------
@@ -530,7 +635,9 @@ def index_page(entries: Sequence[BookEntry], title: str = "quatsym — worked so
     title : str, optional
         The page's heading.
     api : bool, optional
-        Link the API reference (``api.md``); without it the book has no API page.
+        Link the API reference (``api/``); without it the book has no API pages.
+    run : dict, optional
+        The run "verified" refers to (:func:`run_info`); without it the page names none.
 
     Returns
     -------
@@ -539,37 +646,41 @@ def index_page(entries: Sequence[BookEntry], title: str = "quatsym — worked so
 
     Examples
     --------
-    >>> entries = [BookEntry('00_a.ipynb', '00_a.html', 'the $a$ case', 'verified in this run', True),
+    >>> entries = [BookEntry('00_a.ipynb', '00_a.html', 'the $a$ case', 'verified in this run', True,
+    ...                      heading='00 — A'),
     ...            BookEntry('01_b.ipynb', '01_b.html', '01_b', 'FAILED (error: x)', False)]
-    >>> print(index_page(entries, title='Book'))  # doctest: +ELLIPSIS
-    # Book
+    >>> run = {'date': '2026-12-19 00:00 UTC', 'commit': 'abc', 'python': 'CPython 3.11.2', 'platform': 'Linux'}
+    >>> page = index_page(entries, title='Book', run=run)
+    >>> print(page[page.index('## The notebooks'):page.index('## How')])  # doctest: +ELLIPSIS
+    ## The notebooks
     <BLANKLINE>
     2 notebooks, **1 verified in this run** by `quatsym verify`, 1 not.
     <BLANKLINE>
-    - [`00_a`](00_a.ipynb) — the $a$ case — *verified in this run*
-    - [`01_b`](01_b.ipynb) — 01_b — **FAILED \\(error\\: x\\)**
+    The run: 2026\\-12\\-19 00\\:00 UTC, commit `abc`, CPython 3\\.11\\.2 on Linux.
     <BLANKLINE>
-    The [API reference](api.md) documents every function and class of `quatsym`.
-    ...
+    - [00 — A](00_a.ipynb) — the $a$ case — *verified in this run*
+    - [01_b](01_b.ipynb) — **FAILED \\(error\\: x\\)**
+    <BLANKLINE>
+    <BLANKLINE>
     """
     passed = sum(e.ok for e in entries)
-    lines = [
-        f"# {title}",
-        "",
-        f"{len(entries)} notebooks, **{passed} verified in this run** by `quatsym verify`, "
-        f"{len(entries) - passed} not.",
-        "",
-    ]
+    about = _ABOUT if api else _ABOUT.replace(" (`quatsym`,\ndocumented in the [API reference](api/index.md))", "")
+    summary = (f"{len(entries)} notebooks, **{passed} verified in this run** by `quatsym verify`, "
+               f"{len(entries) - passed} not.")
+    if run:
+        summary += (f"\n\nThe run: {markdown_escape(run['date'])}, commit `{run['commit']}`, "
+                    f"{markdown_escape(run['python'])} on {markdown_escape(run['platform'])}.")
+    lines = [f"# {title}", "", about, "", "## The notebooks", "", summary, ""]
     for e in entries:
-        stem = Path(e.name).stem
         status = f"*{markdown_escape(e.status)}*" if e.ok else f"**{markdown_escape(e.status)}**"
-        lines.append(f"- [`{stem}`]({e.name}) — {e.title} — {status}")
-    if api:
-        lines += ["", "The [API reference](api.md) documents every function and class of `quatsym`."]
-    lines += ["", "```{toctree}", ":hidden:", ":caption: Notebooks", ""]
+        label = e.heading or Path(e.name).stem
+        described = "" if e.title in (label, Path(e.name).stem) else f" — {e.title}"
+        lines.append(f"- [{label}]({e.name}){described} — {status}")
+    lines += ["", _READING, "", _VERDICTS, "", _LOCAL, ""]
+    lines += ["```{toctree}", ":hidden:", ":caption: Notebooks", ""]
     lines += [*(Path(e.name).stem for e in entries), "```", ""]
-    if api:
-        lines += ["```{toctree}", ":hidden:", ":caption: Reference", "", "api", "```", ""]
+    reference = (["api/index"] if api else []) + ["glossary", "references"]
+    lines += ["```{toctree}", ":hidden:", ":caption: Reference", "", *reference, "```", ""]
     return "\n".join(lines)
 
 
@@ -604,15 +715,231 @@ def _line_of(obj: Any) -> int:
         return 0
 
 
-def api_page(package: str = "quatsym") -> str:
-    """The book's ``api.md``: autodoc of every name in ``package.__all__``, grouped by module.
+#: The modules whose pages make up the API reference, in the overview's order: the package
+#: (its re-exported names), the exact/symbolic path, the float path, the proof engine, tools.
+API_GROUPS = {
+    "The package": ["quatsym"],
+    "Quaternions, exact and symbolic": [
+        "quatsym.algebra", "quatsym.exponential", "quatsym.calculus", "quatsym.interpolation",
+        "quatsym.bezier", "quatsym.blend", "quatsym.circle", "quatsym.circle_rules",
+    ],
+    "Floats, measures and conversions": ["quatsym.kinds", "quatsym.numeric", "quatsym.measures", "quatsym.interop"],
+    "The proof engine": [
+        "quatsym.verify", "quatsym.verify.proof", "quatsym.verify.search", "quatsym.verify.kernel",
+        "quatsym.verify.assumptions", "quatsym.verify.witness", "quatsym.verify.refusal",
+    ],
+    "Tools": ["quatsym.tools.animation", "quatsym.tools.runner", "quatsym.tools.book", "quatsym.tools.cli"],
+}
+#: Short names the notebooks use for modules (``import quatsym as qs``, ``numeric as qn`` …):
+#: a cross-reference written with one resolves to the module's entry (:func:`canonical_name`).
+MODULE_ALIASES = {"qs": "quatsym", "qn": "quatsym.numeric", "qm": "quatsym.measures"}
 
-    Modules come in alphabetical order, each with its docstring, then its
-    names in source order; functions and classes are documented from their
-    docstrings (numpydoc sections, doctest examples), constants with their
-    ``#:`` comments.  A name defined outside the package (sympy's
-    ``Quaternion``) gets a line saying what it is instead of the other
-    project's docstring.
+
+def _names(module: Any) -> list[str]:
+    """The public names of ``module``: its ``__all__``, else the functions and classes defined in it."""
+    if hasattr(module, "__all__"):
+        return list(module.__all__)
+    return [n for n, o in vars(module).items() if not n.startswith("_") and (inspect.isclass(o) or inspect.isroutine(o))
+            and getattr(o, "__module__", None) == module.__name__]
+
+
+def _home(name: str, obj: Any, package: Any) -> str:
+    """The module whose page documents ``obj`` (listed in some module's ``__all__`` as ``name``)."""
+    try:
+        return _defining_module(name, obj, package)
+    except ValueError:
+        return ""
+
+
+def canonical_name(target: str, module: str | None = None, package: str = "quatsym") -> str | None:
+    """The documented name of a cross-reference target: where the API reference has its entry.
+
+    Every object is documented once, in the module that defines it
+    (``quatsym.interpolation.slerp``); a reference may name it as re-exported
+    (``quatsym.slerp``, ``quatsym.verify.witness``), through a notebook's alias
+    (``qs.slerp``, ``qn.slerp``, :data:`MODULE_ALIASES`), or by its bare name
+    from another module's docstring (``slerp``).  Sphinx calls this (through
+    ``docs/conf.py``) for each reference it could not resolve.
+
+    Parameters
+    ----------
+    target : str
+        The reference's target, as written.
+    module : str, optional
+        The module the reference is written in (its bare names are looked up there first).
+    package : str, optional
+        The documented package.
+
+    Returns
+    -------
+    str or None
+        The full name of the entry, or None when ``target`` names nothing of the package.
+
+    Examples
+    --------
+    >>> canonical_name("qs.slerp"), canonical_name("quatsym.verify.prove_zero")
+    ('quatsym.interpolation.slerp', 'quatsym.verify.proof.prove_zero')
+    >>> canonical_name("CircularBlend.segment_expr"), canonical_name("UNIT_TOLERANCE")
+    ('quatsym.blend.CircularBlend.segment_expr', 'quatsym.algebra.UNIT_TOLERANCE')
+    >>> canonical_name("normalize", module="quatsym.numeric"), canonical_name("numpy.ndarray") is None
+    ('quatsym.numeric.normalize', True)
+    """
+    pkg = importlib.import_module(package)
+    head, _, rest = target.lstrip("~.").partition(".")
+    if head in MODULE_ALIASES:
+        target = MODULE_ALIASES[head] + ("." + rest if rest else "")
+    elif head != package:
+        for prefix in [module, package] if module else [package]:
+            found = canonical_name(f"{prefix}.{target.lstrip('~.')}", package=package)
+            if found:
+                return found
+        return None
+    parts = target.lstrip("~.").split(".")
+    # Attributes down from the package (``quatsym.bezier`` is the re-exported function, not the
+    # module of that name), importing a submodule that is not an attribute yet.
+    obj: Any = pkg
+    for i, part in enumerate(parts[1:], start=1):
+        if hasattr(obj, part):
+            obj = getattr(obj, part)
+        elif inspect.ismodule(obj):
+            try:
+                obj = importlib.import_module(".".join(parts[: i + 1]))
+            except ImportError:
+                return None
+        else:
+            return None
+    if inspect.ismodule(obj):
+        return str(obj.__name__)
+    # The first attribute below the last module: documented in its home module.
+    i = max(i for i in range(len(parts)) if inspect.ismodule(_walk(pkg, parts[1:i])))
+    first = _walk(pkg, parts[1 : i + 1])
+    home = _home(parts[i], first, pkg)
+    return ".".join([home, *parts[i:]]) if home else None
+
+
+def _walk(obj: Any, attrs: Sequence[str]) -> Any:
+    for a in attrs:
+        obj = getattr(obj, a) if hasattr(obj, a) else importlib.import_module(f"{obj.__name__}.{a}")
+    return obj
+
+
+def _summary(obj: Any) -> str:
+    doc = inspect.getdoc(obj) or ""
+    return doc.strip().split("\n\n")[0].replace("\n", " ")
+
+
+def api_pages(package: str = "quatsym") -> dict[str, str]:
+    """The API reference: ``{file: MyST markdown}``, an overview and one page per module.
+
+    ``api/index.md`` groups the modules (:data:`API_GROUPS`) with an
+    autosummary table of each module's public names; ``api/<module>.md``
+    documents the module: its docstring, then each name it defines, in
+    source order, from its docstring (numpydoc sections, doctest examples),
+    constants with their ``#:`` comments.  A name a module re-exports is
+    listed in its table and documented once, on the page of the module that
+    defines it (a reference to the re-exported name resolves there,
+    :func:`canonical_name`); a name from another project (sympy's
+    ``Quaternion``) gets a line saying what it is instead of that project's
+    docstring.
+
+    Parameters
+    ----------
+    package : str, optional
+        The package to document (its modules are those of :data:`API_GROUPS` for ``quatsym``,
+        else the package alone).
+
+    Returns
+    -------
+    dict
+        ``{"api/index.md": …, "api/quatsym.algebra.md": …}``.
+
+    Raises
+    ------
+    ValueError
+        If the module defining some name cannot be found.
+
+    Examples
+    --------
+    >>> pages = api_pages()
+    >>> ".. autoclass:: quatsym.blend.CircularBlend" in pages["api/quatsym.blend.md"]
+    True
+    >>> "api/quatsym.numeric.md" in pages, "quatsym.measures" in pages["api/index.md"]
+    (True, True)
+    """
+    pkg = importlib.import_module(package)
+    groups = API_GROUPS if package == "quatsym" else {"Modules": [package]}
+    overview = [
+        "# API reference",
+        "",
+        f"The modules of `{package}`, one page each. Most names are also available from the package "
+        f"itself (`import {package} as qs`, then `qs.slerp`); the float path is `quatsym.numeric` "
+        "(`qn`), the angle and distance measures `quatsym.measures` (`qm`).",
+        "",
+    ]
+    pages: dict[str, str] = {}
+    toctree = []
+    for group, modnames in groups.items():
+        overview += [f"## {group}", ""]
+        for modname in modnames:
+            module = importlib.import_module(modname)
+            names = _names(module)
+            overview += [f"### {{mod}}`{modname}`", "", _summary(module), ""]
+            # a package that re-exports: its page has the tables, by the module that defines each
+            own = [n for n in names if _home(n, getattr(module, n), pkg) in ("", modname)]
+            if own:
+                overview += ["```{eval-rst}", f".. currentmodule:: {modname}", "", ".. autosummary::", ""]
+                overview += [f"   {n}" for n in own] + ["```", ""]
+            pages[f"api/{modname}.md"] = _module_page(modname, module, names, pkg)
+            toctree.append(modname)
+    overview += ["```{toctree}", ":hidden:", "", *toctree, "```", ""]
+    pages["api/index.md"] = "\n".join(overview)
+    return pages
+
+
+def _module_page(modname: str, module: Any, names: list[str], pkg: Any) -> str:
+    lines = [f"# {modname}", "", "```{eval-rst}", f".. automodule:: {modname}", "   :no-members:", ""]
+    own, elsewhere = [], []
+    for name in names:
+        obj = getattr(module, name)
+        home = _home(name, obj, pkg)
+        if home and home != modname:
+            elsewhere.append(name)
+        else:
+            own.append((_line_of(obj), name, obj))
+    for _, name, obj in sorted(own, key=lambda item: (item[0], item[1])):
+        origin = getattr(obj, "__module__", "") or ""
+        if inspect.isclass(obj) and origin.split(".")[0] != pkg.__name__:
+            lines += [
+                f".. py:class:: {name}",
+                "",
+                f"   ``{origin}.{obj.__qualname__}``, re-exported: see that project's documentation.",
+                "",
+            ]
+        elif inspect.isclass(obj):
+            lines += [f".. autoclass:: {modname}.{name}", "   :special-members: __call__", ""]
+        elif inspect.isroutine(obj):
+            lines += [f".. autofunction:: {modname}.{name}", ""]
+        else:
+            lines += [f".. autodata:: {modname}.{name}", ""]
+    lines += ["```", ""]
+    if elsewhere:
+        lines += ["## Re-exported names", "", f"Each is documented in the module that defines it, and available as "
+                  f"`{modname}.name` too.", ""]
+        homes: dict[str, list[str]] = {}
+        for name in elsewhere:
+            homes.setdefault(_home(name, getattr(module, name), pkg), []).append(name)
+        for home in sorted(homes, key=lambda m: _api_order().get(m, len(_api_order()))):
+            lines += [f"### From {{mod}}`{home}`", "", "```{eval-rst}", f".. currentmodule:: {home}", "",
+                      ".. autosummary::", "", *(f"   {n}" for n in homes[home]), "```", ""]
+    return "\n".join(lines)
+
+
+def _api_order() -> dict[str, int]:
+    return {m: i for i, m in enumerate(m for ms in API_GROUPS.values() for m in ms)}
+
+
+def api_page(package: str = "quatsym") -> str:
+    """The overview page of the API reference (``api/index.md`` of :func:`api_pages`).
 
     Parameters
     ----------
@@ -622,55 +949,14 @@ def api_page(package: str = "quatsym") -> str:
     Returns
     -------
     str
-        MyST markdown with ``{eval-rst}`` blocks of autodoc directives.
-
-    Raises
-    ------
-    ValueError
-        If the module defining some name cannot be found.
+        MyST markdown: the modules, grouped, each with a table of its names.
 
     Examples
     --------
-    >>> page = api_page()
-    >>> '.. autoclass:: quatsym.CircularBlend' in page, '## `quatsym.blend`' in page
-    (True, True)
+    >>> '{mod}`quatsym.verify.search`' in api_page()
+    True
     """
-    pkg = importlib.import_module(package)
-    groups: dict[str, list[tuple[int, str, object]]] = {}
-    for name in pkg.__all__:
-        obj = getattr(pkg, name)
-        modname = _defining_module(name, obj, pkg)
-        groups.setdefault(modname, []).append((_line_of(obj), name, obj))
-    lines = [
-        "# API reference",
-        "",
-        f"Every name that `import {package}` provides (`{package}.__all__`), grouped by the module "
-        f"that defines it; use them as `{package}.name`.",
-        "",
-    ]
-    documented = {f"{package}.{name}" for name in pkg.__all__}
-    for modname in sorted(groups):
-        lines += [f"## `{modname}`", "", "```{eval-rst}", f".. automodule:: {modname}", "   :no-members:"]
-        # quatsym.bezier is a module and (as re-exported) a function: index the function.
-        lines += ["   :no-index:", ""] if modname in documented else [""]
-        lines += [f".. currentmodule:: {package}", ""]
-        for _, name, obj in sorted(groups[modname], key=lambda item: (item[0], item[1])):
-            origin = getattr(obj, "__module__", "") or ""
-            if inspect.isclass(obj) and origin.split(".")[0] != package:
-                lines += [
-                    f".. py:class:: {name}",
-                    "",
-                    f"   ``{origin}.{obj.__qualname__}``, re-exported: see that project's documentation.",
-                    "",
-                ]
-            elif inspect.isclass(obj):
-                lines += [f".. autoclass:: {package}.{name}", "   :special-members: __call__", ""]
-            elif inspect.isroutine(obj):
-                lines += [f".. autofunction:: {package}.{name}", ""]
-            else:
-                lines += [f".. autodata:: {modname}.{name}", ""]
-        lines += ["```", ""]
-    return "\n".join(lines)
+    return api_pages(package)["api/index.md"]
 
 
 def mathjax_source() -> dict[str, Path]:
@@ -721,7 +1007,7 @@ def _replaceable(folder: Path, mark: str | None, what: str) -> None:
 
 
 def stage(reports: Iterable[Any], source: Path, *, readme: Path | None = None, docs: Path = DOCS,
-          api: bool = True) -> list[BookEntry]:
+          api: bool = True, run: dict[str, str] | None = None) -> list[BookEntry]:
     """Write the Sphinx sources of the book of ``reports`` into the empty folder ``source``.
 
     Parameters
@@ -735,7 +1021,9 @@ def stage(reports: Iterable[Any], source: Path, *, readme: Path | None = None, d
     docs : Path, optional
         The committed Sphinx sources (``conf.py``, ``_static/``).
     api : bool, optional
-        Also write the API reference page (autodoc of ``quatsym.__all__``, most of the build's time).
+        Also write the API reference pages (autodoc of every public module, most of the build's time).
+    run : dict, optional
+        The run the index names (default: :func:`run_info` of the notebooks' folder, now).
 
     Returns
     -------
@@ -765,9 +1053,13 @@ def stage(reports: Iterable[Any], source: Path, *, readme: Path | None = None, d
         shutil.copyfile(src, source / dest)
     for report, entry in zip(reports, entries, strict=True):
         nbformat.write(prepare_notebook(report, entry), source / entry.name)
-    (source / "index.md").write_text(index_page(entries, api=api), encoding="utf-8")
+    if run is None:
+        run = run_info(Path(reports[0].path).parent)
+    (source / "index.md").write_text(index_page(entries, api=api, run=run), encoding="utf-8")
     if api:
-        (source / "api.md").write_text(api_page(), encoding="utf-8")
+        for name, text in api_pages().items():
+            (source / name).parent.mkdir(parents=True, exist_ok=True)
+            (source / name).write_text(text, encoding="utf-8")
     return entries
 
 

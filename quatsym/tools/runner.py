@@ -1,7 +1,7 @@
 """Executing the worked-solution notebooks and checking them against their stored outputs.
 
 The main job (``quatsym verify``) uses this module; the unit tests use
-:func:`stored_problems`.  Execution is through :mod:`nbclient` (no ``jupyter``
+:func:`stored_problems`.  Execution is through ``nbclient`` (no ``jupyter``
 command), one kernel per notebook; :func:`check_notebooks` runs ``jobs`` of
 them at a time (default: one per usable core) and returns the reports in the
 order of the notebooks.  A notebook *passes* (:attr:`NotebookReport.ok`) when
@@ -186,7 +186,7 @@ def output_diff(stored: Sequence[str], new: Sequence[str], max_lines: int = DIFF
     """A unified diff of a cell's stored text outputs against this run's, cut after ``max_lines`` lines.
 
     Outputs are joined one after another; long lines are cut at
-    :data:`LINE_WIDTH` characters, and a cut diff ends with a line saying how
+    ``LINE_WIDTH`` (160) characters, and a cut diff ends with a line saying how
     many lines were left out.
 
     >>> print(output_diff(['a\\nb\\n'], ['a\\nc\\n']))
@@ -392,6 +392,7 @@ class NotebookReport:
 
     @property
     def ok(self) -> bool:
+        """The notebook passed: executed, every output as stored, no claim NOT PROVEN, no witness FAILED."""
         return (
             self.error is None
             and not self.mismatched
