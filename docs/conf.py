@@ -45,7 +45,13 @@ exclude_patterns = ["**.ipynb_checkpoints"]
 # ---------------------------------------------------------------- math, offline
 # Relative to _static: the staging step copies MathJax there (see the module docstring).
 mathjax_path = "mathjax/tex-svg-full.js"
-mathjax4_config = {"svg": {"fontCache": "global"}}
+# The menu's Accessibility items would load MathJax components that are not bundled (the
+# explorer, speech rules): the explorer is off and _static/quatsym-mathjax.js disables the
+# submenu; the assistive MathML for screen readers (part of tex-svg-full.js) stays on.
+mathjax4_config = {
+    "svg": {"fontCache": "global"},
+    "options": {"menuOptions": {"settings": {"explorer": False, "assistiveMml": True}}},
+}
 
 # ---------------------------------------------------------------- API reference
 autodoc_default_options = {"members": True, "member-order": "bysource"}
@@ -72,6 +78,8 @@ copybutton_only_copy_prompt_lines = True
 html_theme = "sphinx_book_theme"
 html_static_path = ["_static"]
 html_css_files = ["quatsym.css"]
+html_favicon = "_static/favicon.svg"
+html_js_files = [("quatsym-mathjax.js", {"defer": "defer"})]
 html_theme_options = {
     "home_page_in_toc": True,
     "show_navbar_depth": 1,
@@ -80,6 +88,9 @@ html_theme_options = {
     "use_repository_button": False,
     "launch_buttons": {},  # no Binder / Colab / JupyterHub links
     "show_prev_next": True,
+    # One search field, in the sidebar: no header bar with a second one.
+    "navbar_persistent": [],
+    "navbar_end": [],
 }
 html_last_updated_fmt = None
 

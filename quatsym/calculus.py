@@ -63,9 +63,12 @@ def derivative(q: QuaternionLike, t: sympy.Symbol, n: int = 1) -> Quaternion:
 
     Parameters
     ----------
-    q : Quaternion or 4-sequence of expressions in ``t``.
-    t : sympy Symbol, the curve parameter.
-    n : int >= 1, the order of the derivative.
+    q : Quaternion or sequence
+        The curve: a Quaternion or 4 components, expressions in ``t``.
+    t : sympy.Symbol
+        The curve parameter.
+    n : int, optional
+        The order of the derivative, at least 1.
 
     Returns
     -------
@@ -110,10 +113,13 @@ def naive_chain_rule(theta: Scalar, v: VectorLike, t: sympy.Symbol) -> Quaternio
 
     Parameters
     ----------
-    theta : sympy expression in ``t`` (the angle θ(t)).
-    v : pure Quaternion or 3-sequence of expressions in ``t`` (the unit axis
-        v(t); a numeric constant axis must be unit).
-    t : sympy Symbol.
+    theta : sympy.Expr
+        The angle θ(t), an expression in ``t``.
+    v : Quaternion or sequence
+        The unit axis v(t): a pure Quaternion or 3 components, expressions in ``t``
+        (a numeric constant axis must be unit).
+    t : sympy.Symbol
+        The curve parameter.
 
     Returns
     -------
@@ -149,8 +155,10 @@ def angular_velocity(q: QuaternionLike, t: sympy.Symbol) -> Quaternion:
 
     Parameters
     ----------
-    q : Quaternion or 4-sequence of expressions in ``t``, a unit curve.
-    t : sympy Symbol, the curve parameter.
+    q : Quaternion or sequence
+        A unit curve: a Quaternion or 4 components, expressions in ``t``.
+    t : sympy.Symbol
+        The curve parameter.
 
     Returns
     -------
@@ -268,12 +276,15 @@ def at_instant(expr: Any, t: sympy.Symbol) -> Any:
 
     Parameters
     ----------
-    expr : sympy expression, Matrix, Quaternion, or a list/tuple of them.
-    t : sympy Symbol.
+    expr : sympy.Expr, Matrix, Quaternion, or a list or tuple of them
+        What to evaluate.
+    t : sympy.Symbol
+        The parameter.
 
     Returns
     -------
-    the same kind of object as ``expr``.
+    object
+        The same kind of object as ``expr``.
 
     Raises
     ------
@@ -316,13 +327,16 @@ def lambdify_quaternion(
 
     Parameters
     ----------
-    args : sequence of sympy Symbols, the arguments of the returned function.
-    q : Quaternion or 4-sequence whose free symbols are among ``args``.
+    args : sequence of sympy.Symbol
+        The arguments of the returned function.
+    q : Quaternion or sequence
+        A Quaternion or 4 components whose free symbols are among ``args``.
 
     Returns
     -------
-    callable taking ``len(args)`` array-likes (broadcast together), returning
-    a float array of shape ``np.broadcast(*arrays).shape + (4,)``.
+    callable
+        Takes ``len(args)`` array-likes (broadcast together) and returns a float array of
+        shape ``np.broadcast(*arrays).shape + (4,)``.
 
     Raises
     ------
@@ -378,14 +392,18 @@ def central_difference(
 
     Parameters
     ----------
-    f : callable, vectorized over ``t``.
-    t : float or array of floats (finite).
-    h : the step, a positive finite real number large enough that
+    f : callable
+        Vectorized over ``t``.
+    t : float or array of float
+        Where to differentiate (finite).
+    h : float
+        The step, a positive finite real number large enough that
         ``t ± h ≠ t`` in floating point for every ``t``.
 
     Returns
     -------
-    numpy array of the shape of ``f(t)``.
+    numpy.ndarray
+        Of the shape of ``f(t)``.
 
     Raises
     ------

@@ -70,12 +70,15 @@ def case_rule(
 
     Parameters
     ----------
-    case : CircleCase (or its value).
-    u, u1, u2 : the vectors q₀ − C, q₁ − C, q₂ − C (Quaternions, 4-sequences or arrays).
+    case : CircleCase or int
+        The case (or its value).
+    u, u1, u2 : Quaternion, sequence or array
+        The vectors q₀ − C, q₁ − C, q₂ − C.
 
     Returns
     -------
-    (v, beta, theta) : v a sympy Quaternion (non-float input) or array (4,).
+    tuple
+        ``(v, beta, theta)``: v a sympy Quaternion (for non-float input) or an array (4,).
 
     Examples
     --------
@@ -103,12 +106,15 @@ def homework_rule(
 
     Parameters
     ----------
-    case : CircleCase (or its value), the case the points are in.
-    u, u1, u2 : the vectors q₀ − C, q₁ − C, q₂ − C (symbols allowed; float → numpy).
+    case : CircleCase or int
+        The case the points are in (or its value).
+    u, u1, u2 : Quaternion, sequence or array
+        The vectors q₀ − C, q₁ − C, q₂ − C (symbols allowed; float input gives numpy results).
 
     Returns
     -------
-    (v, theta) : v a sympy Quaternion (non-float input) or array (4,).
+    tuple
+        ``(v, theta)``: v a sympy Quaternion (for non-float input) or an array (4,).
 
     Examples
     --------
@@ -149,10 +155,14 @@ class RandomCircleTriples(Sampler):
 
     Parameters
     ----------
-    max_center : float in [0, 1), bound on |C|.
-    gap : float in (0, π/4), the least angular distance between q₀, q₁, q₂.
-    near_opposite : float in [0, 1], fraction of rows with a₁ or a₂ at or near π.
-    offset : float in (0, gap), the near miss ``π ± offset``.
+    max_center : float, optional
+        The bound on |C|, in [0, 1).
+    gap : float, optional
+        The least angular distance between q₀, q₁, q₂, in (0, π/4).
+    near_opposite : float, optional
+        The fraction of rows with a₁ or a₂ at or near π, in [0, 1].
+    offset : float, optional
+        The near miss ``π ± offset``, in (0, gap).
 
     Raises
     ------
@@ -263,11 +273,13 @@ def circle_rule_errors(triples: ArrayLike) -> NDArray[np.float64]:
 
     Parameters
     ----------
-    triples : array (n, 14), rows of :class:`RandomCircleTriples`.
+    triples : array_like
+        Rows (n, 14) drawn by :meth:`RandomCircleTriples.draw`.
 
     Returns
     -------
-    array (n,)
+    numpy.ndarray
+        The n errors, shape (n,).
 
     Examples
     --------

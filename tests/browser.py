@@ -25,12 +25,14 @@ OFFLINE = ["--host-resolver-rules=MAP * ~NOTFOUND", "--proxy-server=127.0.0.1:9"
 LOOPBACK_ONLY = ["--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--proxy-server=127.0.0.1:9"]
 
 
-def open_page(chromium, url: str, scratch: Path, *, loopback: bool = False) -> tuple[str, list[str]]:
+def open_page(chromium, url: str, scratch: Path, *, loopback: bool = False,
+              window: tuple[int, int] | None = None, flags: tuple[str, ...] = ()) -> tuple[str, list[str]]:
     """``(DOM after the page's scripts ran, URLs the page asked for off this machine)``.
 
     Headless Chromium with the network cut off; its NetLog records every request,
     and the ones the page made (not the browser's own) are those whose network
-    isolation key is the page's site.
+    isolation key is the page's site.  ``window``: the window's ``(width, height)`` in px;
+    ``flags``: more Chromium switches.
     """
     scratch.mkdir(parents=True, exist_ok=True)
     netlog = scratch / "netlog.json"
@@ -47,6 +49,8 @@ def open_page(chromium, url: str, scratch: Path, *, loopback: bool = False) -> t
         f"--user-data-dir={scratch / 'profile'}",
         f"--log-net-log={netlog}",
         "--virtual-time-budget=10000",
+        *([f"--window-size={window[0]},{window[1]}"] if window else []),
+        *flags,
         *(LOOPBACK_ONLY if loopback else OFFLINE),
         "--dump-dom",
         url,
@@ -136,3 +140,134 @@ def figure_problems(html: str, folder: Path, figures: int) -> list[str]:
     if len(srcs) != figures:
         problems.append(f"{len(srcs)} figure(s), expected {figures}")
     return problems
+
+
+#: Measures a page once its scripts ran (MathJax typeset): what sticks out of the article.
+WIDTH_PROBE = r"""<script>
+(function () {
+  function scroller(el) {
+    var s = getComputedStyle(el);
+    return (s.overflowX === "auto" || s.overflowX === "scroll") && s.scrollbarWidth !== "none";
+  }
+  function name(el) {
+    var cls = typeof el.className === "string" && el.className.trim()
+      ? "." + el.className.trim().split(/\s+/).join(".") : "";
+    return el.tagName.toLowerCase() + cls;
+  }
+  // how far the visible content of el (its text and child elements; not MathJax's invisible
+  // assistive MathML) reaches past its left or right edge, in px
+  function spill(el, r) {
+    var out = 0;
+    el.childNodes.forEach(function (c) {
+      var q;
+      if (c.nodeType === 3) {
+        if (!c.textContent.trim()) return;
+        var range = document.createRange();
+        range.selectNodeContents(c);
+        q = range.getBoundingClientRect();
+      } else if (c.nodeType === 1 && c.tagName !== "MJX-ASSISTIVE-MML") {
+        q = c.getBoundingClientRect();
+      } else return;
+      if (q.width > 0) out = Math.max(out, q.right - r.right, r.left - q.left);
+    });
+    return out;
+  }
+  function measure() {
+    var problems = [];
+    var doc = document.documentElement;
+    if (doc.scrollWidth > doc.clientWidth + 1) {
+      var wide = [];
+      document.body.querySelectorAll("*").forEach(function (el) {
+        var box = el.parentElement;
+        while (box && box !== document.body && !scroller(box)) box = box.parentElement;
+        if (box && box !== document.body) return;
+        if (el.getBoundingClientRect().right > doc.clientWidth + 1 && wide.length < 3) wide.push(name(el));
+      });
+      problems.push("the page scrolls sideways: " + doc.scrollWidth + " px wide in a " + doc.clientWidth
+                    + " px window (" + wide.join(", ") + ")");
+    }
+    var article = document.querySelector("article") || document.body;
+    article.querySelectorAll("*").forEach(function (el) {
+      var s = getComputedStyle(el);
+      if (s.display === "none" || s.visibility === "hidden") return;
+      if (el.closest("details:not([open]) > :not(summary)")) return;
+      var r = el.getBoundingClientRect();
+      if (r.width === 0 && r.height === 0) return;
+      // its content is cut off: wider than the element, which hides the rest without a scroll bar
+      // its content is cut off: something visible inside reaches past its edge, which hides it
+      // (MathJax's assistive MathML is meant to be invisible: it is clipped on purpose)
+      if ((s.overflowX === "hidden" || s.overflowX === "clip") && el.scrollWidth > el.clientWidth + 1
+          && !el.closest("mjx-assistive-mml")) {
+        var cut = spill(el, r);
+        if (cut > 1) problems.push(name(el) + " clips its content by " + Math.round(cut) + " px");
+      }
+      // a box that scrolls shows its bar (classic scroll bars take room below the content)
+      if (scroller(el) && el.scrollWidth > el.clientWidth + 1 && el.offsetHeight - el.clientHeight < 2) {
+        problems.push(name(el) + " scrolls without a visible scroll bar");
+      }
+      // a text output wraps, unless it is a text table (it scrolls)
+      if (el.tagName === "PRE" && el.closest(".cell_output") && !el.closest(".tag_quatsym-text-table")
+          && el.scrollWidth > el.clientWidth + 1) {
+        problems.push("an output's text does not wrap: " + el.scrollWidth + " px in " + el.clientWidth + " px: "
+                      + el.textContent.slice(0, 60));
+      }
+      // inside a box that scrolls sideways (with a bar), it may be wider: it scrolls
+      var box = el.parentElement;
+      while (box && box !== article && !scroller(box)) box = box.parentElement;
+      if (box && box !== article) return;
+      // its text runs out of it (a long word or address that does not break)
+      if (s.display !== "inline" && s.overflowX === "visible" && el.clientWidth > 0
+          && el.scrollWidth > el.clientWidth + 1 && !el.closest("mjx-container, svg") && spill(el, r) > 1) {
+        problems.push(name(el) + " overflows by " + Math.round(spill(el, r)) + " px: "
+                      + (el.textContent || "").trim().slice(0, 60));
+      }
+      // a formula is measured as a whole (its glyphs' boxes are not the reader's concern)
+      if (el.parentElement.closest("mjx-container, svg")) return;
+      var b = article.getBoundingClientRect();
+      if (r.right > b.right + 1 || r.left < b.left - 1) {
+        problems.push(name(el) + " sticks out of the article: " + Math.round(r.left) + "–" + Math.round(r.right)
+                      + " px, the article " + Math.round(b.left) + "–" + Math.round(b.right) + " px");
+      }
+    });
+    document.body.setAttribute("data-width-problems", JSON.stringify(problems));
+  }
+  function start() {
+    var ready = window.MathJax && MathJax.startup && MathJax.startup.promise;
+    (ready ? MathJax.startup.promise : Promise.resolve()).then(function () { setTimeout(measure, 500); });
+  }
+  if (document.readyState === "complete") start(); else window.addEventListener("load", start);
+})();
+</script></body>"""
+
+
+#: A page in a frame of the width to test (Chromium's windows are at least about 500 px wide):
+#: the frame's page measures itself (:data:`WIDTH_PROBE`), this copies the result out.
+FRAME = """<!DOCTYPE html><html><body style="margin:0">
+<iframe src="{src}" style="border:0;width:{width}px;height:{height}px"></iframe>
+<script>
+var poll = setInterval(function () {{
+  var inner = document.querySelector("iframe").contentDocument;
+  var found = inner && inner.body && inner.body.getAttribute("data-width-problems");
+  if (found) {{ document.body.setAttribute("data-width-problems", found); clearInterval(poll); }}
+}}, 100);
+</script></body></html>"""
+
+
+def width_problems(chromium, page: Path, scratch: Path, width: int, height: int = 900) -> list[str]:
+    """What sticks out of the article of a built page ``width`` px wide, what is clipped or does not
+    wrap, and whether the page scrolls sideways (:data:`WIDTH_PROBE`, run on a copy of the page beside
+    it, in a frame of that width: :data:`FRAME`)."""
+    probe = page.with_name(page.stem + f"_width{width}.html")
+    frame = page.with_name(page.stem + f"_frame{width}.html")
+    probe.write_text(page.read_text(encoding="utf-8").replace("</body>", WIDTH_PROBE), encoding="utf-8")
+    frame.write_text(FRAME.format(src=probe.name, width=width, height=height), encoding="utf-8")
+    try:
+        # the frame's page is read by the page around it: both are files, allowed to read each other
+        dom, _ = open_page(chromium, frame.as_uri(), scratch, window=(max(width, 800) + 40, height + 40),
+                           flags=("--allow-file-access-from-files",))
+    finally:
+        probe.unlink()
+        frame.unlink()
+    found = BeautifulSoup(dom, "html.parser").body.get("data-width-problems")
+    assert found is not None, "the width probe did not run"
+    return json.loads(found)

@@ -64,6 +64,9 @@ __all__ = [
     "canonical_name",
     "api_pages",
     "api_page",
+    "TEXT_TABLE_TAG",
+    "is_text_table",
+    "mark_text_tables",
     "mathjax_source",
     "stage",
     "build_book",
@@ -959,6 +962,75 @@ def api_page(package: str = "quatsym") -> str:
     return api_pages(package)["api/index.md"]
 
 
+#: The tag (a CSS class ``tag_…`` on the cell) of a cell whose printed output is a text table.
+TEXT_TABLE_TAG = "quatsym-text-table"
+_ALIGNED = re.compile(r"\S {2,}\S")
+_RULE = re.compile(r"^\s*[-─═=+|]{10,}\s*$")
+
+
+def is_text_table(text: str) -> bool:
+    """Whether printed text is a table: three or more lines with columns aligned by runs of blanks,
+    or a rule line (``-----``, ``─────``).
+
+    The book wraps printed text at the column (CSS ``pre-wrap``) except a table, which keeps
+    its columns and scrolls sideways (:func:`mark_text_tables`).
+
+    Parameters
+    ----------
+    text : str
+        A cell's printed output.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> is_text_table("PROVEN: p p̄ = 1\\nWITNESSED: |q| = 1 at 200 points")
+    False
+    >>> is_text_table("method      max\\nslerp       0.10\\nSQUAD       0.02")
+    True
+    """
+    lines = text.splitlines()
+    return sum(bool(_ALIGNED.search(line.strip())) for line in lines) >= 3 or any(_RULE.match(x) for x in lines)
+
+
+def mark_text_tables(nb: Any) -> list[int]:
+    """Tag the code cells of ``nb`` that print a text table (:func:`is_text_table`), in place.
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        The notebook (changed in place).
+
+    Returns
+    -------
+    list of int
+        The indices of the tagged cells.
+
+    Examples
+    --------
+    >>> import nbformat
+    >>> cell = nbformat.v4.new_code_cell('print(table)', outputs=[nbformat.v4.new_output(
+    ...     'stream', name='stdout', text='a    1\\nbb   2\\nccc  3\\n')])
+    >>> nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell('1'), cell])
+    >>> mark_text_tables(nb), nb.cells[1].metadata['tags']
+    ([1], ['quatsym-text-table'])
+    """
+    tagged = []
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type != "code":
+            continue
+        texts = ["".join(o.get("text", "")) if o.get("output_type") == "stream"
+                 else "".join(o.get("data", {}).get("text/plain", "")) for o in cell.get("outputs", [])]
+        if any(is_text_table(t) for t in texts):
+            tags = cell.metadata.setdefault("tags", [])
+            if TEXT_TABLE_TAG not in tags:
+                tags.append(TEXT_TABLE_TAG)
+            tagged.append(i)
+    return tagged
+
+
 def mathjax_source() -> dict[str, Path]:
     """Where the installed MathJax files are: ``{path in the book: installed file}``.
 
@@ -1052,7 +1124,9 @@ def stage(reports: Iterable[Any], source: Path, *, readme: Path | None = None, d
         (source / dest).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(src, source / dest)
     for report, entry in zip(reports, entries, strict=True):
-        nbformat.write(prepare_notebook(report, entry), source / entry.name)
+        page = prepare_notebook(report, entry)
+        mark_text_tables(page)
+        nbformat.write(page, source / entry.name)
     if run is None:
         run = run_info(Path(reports[0].path).parent)
     (source / "index.md").write_text(index_page(entries, api=api, run=run), encoding="utf-8")
@@ -1120,6 +1194,9 @@ def build_book(reports: Iterable[Any], book: Path, *, readme: Path | None = None
     if done.returncode != 0:
         out = (done.stderr + done.stdout).strip()
         raise BookBuildError(f"sphinx-build failed (exit {done.returncode}) on {source}:\n{out[-6000:]}")
+    # The theme copies two Jinja macro files into _static unrendered; no page uses them.
+    for leftover in ("webpack-macros.html", "sbt-webpack-macros.html"):
+        (html / "_static" / leftover).unlink(missing_ok=True)
     if book.exists():
         shutil.rmtree(book)
     shutil.move(html, book)
