@@ -240,34 +240,50 @@ WIDTH_PROBE = r"""<script>
 </script></body>"""
 
 
-#: A page in a frame of the width to test (Chromium's windows are at least about 500 px wide):
-#: the frame's page measures itself (:data:`WIDTH_PROBE`), this copies the result out.
-FRAME = """<!DOCTYPE html><html><body style="margin:0">
-<iframe src="{src}" style="border:0;width:{width}px;height:{height}px"></iframe>
+#: Pages in frames of the width to test (Chromium's windows are at least about 500 px wide):
+#: each frame's page measures itself (:data:`WIDTH_PROBE`), this copies the results out.
+FRAMES = """<!DOCTYPE html><html><body style="margin:0">
+{frames}
 <script>
 var poll = setInterval(function () {{
-  var inner = document.querySelector("iframe").contentDocument;
-  var found = inner && inner.body && inner.body.getAttribute("data-width-problems");
-  if (found) {{ document.body.setAttribute("data-width-problems", found); clearInterval(poll); }}
+  var found = {{}}, frames = document.querySelectorAll("iframe");
+  frames.forEach(function (f) {{
+    var inner = f.contentDocument;
+    var got = inner && inner.body && inner.body.getAttribute("data-width-problems");
+    if (got) found[f.getAttribute("data-page")] = JSON.parse(got);
+  }});
+  if (Object.keys(found).length === frames.length) {{
+    document.body.setAttribute("data-width-problems", JSON.stringify(found));
+    clearInterval(poll);
+  }}
 }}, 100);
 </script></body></html>"""
+FRAME = ('<iframe data-page="{page}" src="{src}" '
+         'style="display:block;border:0;width:{width}px;height:{height}px"></iframe>')
 
 
-def width_problems(chromium, page: Path, scratch: Path, width: int, height: int = 900) -> list[str]:
-    """What sticks out of the article of a built page ``width`` px wide, what is clipped or does not
-    wrap, and whether the page scrolls sideways (:data:`WIDTH_PROBE`, run on a copy of the page beside
-    it, in a frame of that width: :data:`FRAME`)."""
-    probe = page.with_name(page.stem + f"_width{width}.html")
-    frame = page.with_name(page.stem + f"_frame{width}.html")
-    probe.write_text(page.read_text(encoding="utf-8").replace("</body>", WIDTH_PROBE), encoding="utf-8")
-    frame.write_text(FRAME.format(src=probe.name, width=width, height=height), encoding="utf-8")
+def width_problems(chromium, book: Path, pages: list[str], scratch: Path, width: int,
+                   height: int = 900) -> dict[str, list[str]]:
+    """For each page of ``book`` (paths relative to it), in a frame ``width`` px wide: what sticks out
+    of its article, what is clipped, what text does not wrap, and whether the page scrolls sideways
+    (:data:`WIDTH_PROBE`, run on a copy of each page beside it; the frames in one window, :data:`FRAMES`)."""
+    probes, frames = [], []
+    for name in pages:
+        page = book / name
+        probe = page.with_name(f"{page.stem}_width{width}.html")
+        probe.write_text(page.read_text(encoding="utf-8").replace("</body>", WIDTH_PROBE), encoding="utf-8")
+        probes.append(probe)
+        frames.append(FRAME.format(page=name, src=probe.relative_to(book).as_posix(), width=width, height=height))
+    outer = book / f"_width{width}_frames.html"
+    outer.write_text(FRAMES.format(frames="\n".join(frames)), encoding="utf-8")
     try:
-        # the frame's page is read by the page around it: both are files, allowed to read each other
-        dom, _ = open_page(chromium, frame.as_uri(), scratch, window=(max(width, 800) + 40, height + 40),
+        # the frames' pages are read by the page around them: files, allowed to read each other
+        dom, _ = open_page(chromium, outer.as_uri(), scratch, window=(max(width, 800) + 40, height + 40),
                            flags=("--allow-file-access-from-files",))
     finally:
-        probe.unlink()
-        frame.unlink()
+        for probe in probes:
+            probe.unlink()
+        outer.unlink()
     found = BeautifulSoup(dom, "html.parser").body.get("data-width-problems")
-    assert found is not None, "the width probe did not run"
+    assert found is not None, "the width probe did not run on every page"
     return json.loads(found)

@@ -11,18 +11,19 @@ A control shows that a served page loading from the network is caught.
 
 import functools
 import http.server
-import sys
+import importlib
+import re
 import threading
 from pathlib import Path
 
 import nbformat
 import pytest
-from browser import figure_problems, open_page, page_math, tex_in_string, text_of, typesetting_problems
+from browser import figure_problems, open_page, page_math, tex_in_string, text_of, typesetting_problems, width_problems
 from bs4 import BeautifulSoup
 
 import quatsym
 from quatsym.tools.animation import remote_urls
-from quatsym.tools.book import MATHJAX_PATH, build_book
+from quatsym.tools.book import API_GROUPS, MATHJAX_PATH, build_book, canonical_name
 from quatsym.tools.runner import NotebookReport, find_notebooks
 
 REPO = Path(__file__).resolve().parent.parent
@@ -75,7 +76,7 @@ def test_every_notebook_page_typesets_its_math_and_shows_its_figures_offline(rea
     assert typesetting_problems(dom, page_math(html)) == []  # sidebars' titles included
 
 
-@pytest.mark.parametrize("name", ["index.html", "api.html"])
+@pytest.mark.parametrize("name", ["index.html", "api/index.html", "api/quatsym.algebra.html", "glossary.html"])
 def test_index_and_api_pages_typeset_and_load_nothing_remote(real_book, real_dom, name):
     html = (real_book[0].parent / name).read_text(encoding="utf-8")
     dom, remote = real_dom(name)
@@ -93,28 +94,159 @@ def test_index_lists_every_notebook_as_verified(real_book, real_dom):
     assert f"{len(REAL_PAGES)} notebooks, {len(REAL_PAGES)} verified in this run" in text_of(soup)
 
 
-@pytest.fixture(scope="module")
-def api_dom(real_dom):
-    return BeautifulSoup(real_dom("api.html")[0], "html.parser")
+def api_soup(real_book, module: str):
+    return BeautifulSoup((real_book[0].parent / "api" / f"{module}.html").read_text(encoding="utf-8"), "html.parser")
 
 
-@pytest.mark.parametrize("name", ["CircularBlend", "circle_through", "prove_zero", "witness"])
-def test_api_page_lists_the_name_with_parameters_and_examples(api_dom, name):
-    soup = api_dom
-    entry = soup.find("dt", id=f"quatsym.{name}")
-    assert entry is not None, f"quatsym.{name} is not on the API page"
+@pytest.mark.parametrize(
+    "name", ["quatsym.blend.CircularBlend", "quatsym.circle.circle_through", "quatsym.verify.proof.prove_zero",
+             "quatsym.verify.witness.witness", "quatsym.measures.segment_grid", "quatsym.calculus.derivative"])
+def test_api_page_lists_the_name_with_parameters_and_examples(real_book, name):
+    soup = api_soup(real_book, name.rsplit(".", 1)[0])
+    entry = soup.find("dt", id=name)
+    assert entry is not None, f"{name} is not on its module's page"
     body = entry.find_next_sibling("dd")
     fields = [dt.get_text(strip=True).rstrip(":") for dt in body.select("dl.field-list > dt")]
     assert "Parameters" in fields
     assert body.select_one("div.doctest") is not None and ">>>" in body.select_one("div.doctest").get_text()
 
 
-def test_api_page_has_every_public_name(api_dom):
-    ids = {dt.get("id") for dt in api_dom.select("dt[id]")}
-    # Functions and classes as quatsym.name, constants under their module (quatsym.circle.NAME).
-    under_module = {i.rsplit(".", 1)[1] for i in ids if i.rsplit(".", 1)[0] in sys.modules}
-    missing = [n for n in quatsym.__all__ if f"quatsym.{n}" not in ids and n not in under_module]
+def test_api_pages_have_every_public_name_of_every_module(real_book):
+    folder = real_book[0].parent / "api"
+    ids = {dt.get("id") for page in folder.glob("*.html")
+           for dt in BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser").select("dt[id]")}
+    missing = []
+    for modname in (m for ms in API_GROUPS.values() for m in ms):
+        module = importlib.import_module(modname)
+        assert (folder / f"{modname}.html").is_file(), modname
+        missing += [f"{modname}.{n}" for n in module.__all__ if canonical_name(f"{modname}.{n}") not in ids]
     assert missing == []
+
+
+def test_api_overview_tables_link_every_module_and_name(real_book):
+    soup = BeautifulSoup((real_book[0].parent / "api" / "index.html").read_text(encoding="utf-8"), "html.parser")
+    tables = soup.select("article table.autosummary")
+    assert len(tables) >= 15
+    links = [a["href"] for t in tables for a in t.select("a.reference.internal[href]")]
+    assert len(links) > len(quatsym.__all__)
+    assert any(h.startswith("quatsym.numeric.html#quatsym.numeric.") for h in links)
+    assert any(h.startswith("quatsym.verify.search.html#") for h in links)
+
+
+def test_module_index_lists_every_public_module(real_book):
+    soup = BeautifulSoup((real_book[0].parent / "py-modindex.html").read_text(encoding="utf-8"), "html.parser")
+    listed = {code.get_text() for code in soup.select("table.modindextable code")}
+    assert {m for ms in API_GROUPS.values() for m in ms} <= listed
+    assert "quatsym.bezier" in listed
+
+
+def _internal_links(folder: Path):
+    for page in sorted(folder.rglob("*.html")):
+        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+        for a in soup.select("article a[href]"):
+            href = a["href"]
+            if "://" in href or href.startswith(("mailto:", "javascript:")):
+                continue
+            yield page, href
+
+
+def test_every_internal_link_of_the_articles_resolves(real_book):
+    folder = real_book[0].parent
+    ids: dict[Path, set] = {}
+    broken = []
+    count = 0
+    for page, href in _internal_links(folder):
+        count += 1
+        path, _, anchor = href.partition("#")
+        target = (page.parent / path).resolve() if path else page
+        if not target.is_file():
+            broken.append(f"{page.name}: {href}")
+            continue
+        if anchor and target.suffix == ".html":
+            if target not in ids:
+                soup = BeautifulSoup(target.read_text(encoding="utf-8"), "html.parser")
+                ids[target] = {el.get("id") for el in soup.select("[id]")}
+            if anchor not in ids[target]:
+                broken.append(f"{page.name}: {href}")
+    assert count > 1000 and broken == []
+
+
+
+def book_pages(folder: Path) -> list[str]:
+    """Every page a reader reaches: the notebooks, the index, glossary, references, the API pages."""
+    skip = {"genindex.html", "search.html", "py-modindex.html"}
+    pages = [*folder.glob("*.html"), *folder.glob("api/*.html")]
+    return sorted(p.relative_to(folder).as_posix() for p in pages if p.name not in skip)
+
+
+@pytest.mark.parametrize("width", [1280, 390])
+def test_nothing_sticks_out_is_clipped_or_scrolls_the_page_sideways(chromium, real_book, tmp_path, width):
+    """At a desktop's and a phone's width, on every page: nothing in the article is wider than it
+    unless it scrolls with a visible bar, no content is cut off, text outputs wrap (printed tables
+    scroll), and the page does not scroll sideways (tests/browser.py's WIDTH_PROBE)."""
+    folder = real_book[0].parent
+    pages = book_pages(folder)
+    assert len(pages) > len(REAL_PAGES) + 20  # the notebooks, index, glossary, references, API pages
+    found = width_problems(chromium, folder, pages, tmp_path, width)
+    assert sorted(found) == pages
+    assert {page: problems for page, problems in found.items() if problems} == {}
+
+
+def test_control_the_width_probe_catches_what_sticks_out_is_cut_or_does_not_wrap(chromium, real_book, tmp_path):
+    folder = real_book[0].parent
+    control = folder / "width_control.html"
+    html = (folder / "glossary.html").read_text(encoding="utf-8")
+    bad = ('<div style="width:2000px">too wide</div>'
+           '<div style="overflow:hidden;width:100px"><span style="display:inline-block;width:300px">cut</span></div>'
+           '<div class="cell_output"><pre style="white-space:pre;overflow-x:auto">' + "x" * 400 + "</pre></div>"
+           '<p style="overflow-wrap:normal">' + "y" * 400 + "</p>")  # the book's CSS breaks long words
+    assert 'id="glossary">' in html
+    control.write_text(html.replace('id="glossary">', 'id="glossary">' + bad, 1), encoding="utf-8")
+    try:
+        (problems,) = width_problems(chromium, folder, [control.name], tmp_path, 390).values()
+    finally:
+        control.unlink()
+    text = "\n".join(problems)
+    assert "the page scrolls sideways" in text
+    assert "div sticks out of the article" in text
+    assert "clips its content" in text
+    assert "an output's text does not wrap" in text
+    assert "p overflows" in text
+
+
+def test_pages_have_one_search_field_a_favicon_copy_buttons_and_no_template_leftovers(real_book, real_dom):
+    folder = real_book[0].parent
+    assert list((folder / "_static").glob("*.html")) == []
+    dom, _ = real_dom("06_circular_blending.html")
+    soup = BeautifulSoup(dom, "html.parser")
+    assert soup.select("header.bd-header") and "display: none" in (folder / "_static" / "quatsym.css").read_text()
+    assert len(soup.select(".bd-sidebar-primary .search-button-field")) == 1
+    icon = soup.select_one("link[rel=icon]")
+    assert icon is not None and (folder / icon["href"]).is_file()
+    assert soup.select("div.cell_input button.copybtn")  # sphinx-copybutton's, added by its script
+    assert soup.html.get("data-mathjax-accessibility-menu") == "disabled"
+
+
+def test_index_explains_the_project_the_parts_the_verdicts_and_names_the_run(real_book, real_dom):
+    soup = BeautifulSoup(real_dom("index.html")[0], "html.parser")
+    text = text_of(soup.select_one("article"))
+    assert "quatsym is a set of worked solutions to MAT 351 Homework 6" in text
+    for words in ("Answer —", "Solution —", "Checks —", "PROVEN", "NOT PROVEN", "WITNESSED", "REFUSED", "make verify"):
+        assert words in text, words
+    assert re.search(r"The run: \d{4}-\d\d-\d\d \d\d:\d\d UTC, commit [0-9a-f]{12}", text), text
+    terms = {a["href"] for a in soup.select("article a[href^='glossary.html#term-']")}
+    assert {"glossary.html#term-PROVEN", "glossary.html#term-WITNESSED"} <= terms
+    titles = [text_of(a) for a in soup.select("article li > p > a.reference.internal:first-child")]
+    assert titles[0].startswith("00 — Conventions") and not any(t.endswith(".ipynb") for t in titles)
+
+
+def test_glossary_and_references_pages(real_book):
+    folder = real_book[0].parent
+    glossary = BeautifulSoup((folder / "glossary.html").read_text(encoding="utf-8"), "html.parser")
+    terms = {dt.get_text(" ", strip=True).rstrip("¶# ").strip() for dt in glossary.select("dl.glossary dt")}
+    assert {"PROVEN", "WITNESSED", "side condition", "certificate", "float twin", "G¹", "C¹"} <= terms
+    refs = text_of(BeautifulSoup((folder / "references.html").read_text(encoding="utf-8"), "html.parser"))
+    assert "Animating rotation with quaternion curves" in refs and "Piecewise rational quadratic" in refs
 
 
 def search_results(dom: str) -> list[str]:

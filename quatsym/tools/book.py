@@ -799,31 +799,36 @@ def canonical_name(target: str, module: str | None = None, package: str = "quats
         return None
     parts = target.lstrip("~.").split(".")
     # Attributes down from the package (``quatsym.bezier`` is the re-exported function, not the
-    # module of that name), importing a submodule that is not an attribute yet.
-    obj: Any = pkg
-    for i, part in enumerate(parts[1:], start=1):
-        if hasattr(obj, part):
-            obj = getattr(obj, part)
-        elif inspect.ismodule(obj):
-            try:
-                obj = importlib.import_module(".".join(parts[: i + 1]))
-            except ImportError:
-                return None
-        else:
-            return None
-    if inspect.ismodule(obj):
-        return str(obj.__name__)
-    # The first attribute below the last module: documented in its home module.
-    i = max(i for i in range(len(parts)) if inspect.ismodule(_walk(pkg, parts[1:i])))
-    first = _walk(pkg, parts[1 : i + 1])
-    home = _home(parts[i], first, pkg)
-    return ".".join([home, *parts[i:]]) if home else None
+    # module of that name), else submodules first (``quatsym.bezier.lin``).
+    for prefer_modules in (False, True):
+        try:
+            chain = _walk(pkg, parts[1:], prefer_modules)
+        except (AttributeError, ImportError):
+            continue
+        if inspect.ismodule(chain[-1]):
+            return str(chain[-1].__name__)
+        # the first attribute below the last module is documented in its home module
+        i = max(k for k, obj in enumerate(chain) if inspect.ismodule(obj))
+        home = _home(parts[i + 1], chain[i + 1], pkg)
+        return ".".join([home, *parts[i + 1 :]]) if home else None
+    return None
 
 
-def _walk(obj: Any, attrs: Sequence[str]) -> Any:
+def _walk(obj: Any, attrs: Sequence[str], prefer_modules: bool) -> list[Any]:
+    """``[obj, obj.a, obj.a.b, …]`` for ``attrs`` (a submodule imported when it is no attribute, or
+    first, with ``prefer_modules``)."""
+    chain = [obj]
     for a in attrs:
-        obj = getattr(obj, a) if hasattr(obj, a) else importlib.import_module(f"{obj.__name__}.{a}")
-    return obj
+        module = f"{obj.__name__}.{a}" if inspect.ismodule(obj) else None
+        if module and (prefer_modules or not hasattr(obj, a)):
+            try:
+                obj = importlib.import_module(module)
+            except ImportError:
+                obj = getattr(obj, a)
+        else:
+            obj = getattr(obj, a)
+        chain.append(obj)
+    return chain
 
 
 def _summary(obj: Any) -> str:
