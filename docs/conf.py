@@ -126,6 +126,15 @@ def setup(app):
         return None
 
     app.connect("missing-reference", resolve_alias)
+
+    # The browser tab and the print header show no typeset math: their title is plain text.
+    from quatsym.tools.book import plain_title
+
+    def plain_titles(app, pagename, templatename, context, doctree):
+        if context.get("title"):
+            context["title"] = plain_title(context["title"])
+
+    app.connect("html-page-context", plain_titles)
     app.connect("warn-missing-reference", pending_nitpicks)
 
 

@@ -23,8 +23,10 @@ import quatsym
 from quatsym.tools import book
 from quatsym.tools.book import (
     API_GROUPS,
+    FOLD_LABELS,
     FOLDED_PARTS,
     MATHJAX_PATH,
+    TEXT_TABLE_TAG,
     BookBuildError,
     BookEntry,
     api_page,
@@ -35,10 +37,14 @@ from quatsym.tools.book import (
     fold_parts,
     index_entries,
     index_page,
+    is_text_table,
     literal_bars,
+    mark_text_tables,
     markdown_escape,
     mathjax_source,
     notebook_title,
+    plain_title,
+    polish_folds,
     prepare_notebook,
     readme_descriptions,
     run_info,
@@ -552,3 +558,62 @@ def test_verify_fails_with_a_message_when_the_book_cannot_be_built(tmp_path, cap
     err = capsys.readouterr().err
     assert "quatsym verify: the book was not built: the staging folder" in err
     assert "is not one this command wrote" in err
+
+
+def test_polish_folds_sets_up_figures_long_cells_and_removes_nbval_markers():
+    figure_out = [v4.new_output("display_data", data={"image/png": "iVBOR"})]
+    nb = v4.new_notebook(cells=[
+        v4.new_code_cell("import numpy as np"),
+        v4.new_markdown_cell("## Answer"),
+        v4.new_code_cell("from quatsym import numeric as qn"),  # imports only, in the Answer part
+        v4.new_code_cell("answer = 1"),  # an Answer's code stays shown
+        v4.new_markdown_cell("## Checks"),
+        v4.new_code_cell("plot()", outputs=figure_out),
+        v4.new_markdown_cell("## Summary"),
+        v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\n" + "x = 1\n" * 20, outputs=figure_out),
+        v4.new_code_cell("y = 2\n" * 20),
+        v4.new_code_cell("own()", metadata={"tags": ["remove-input"]}),
+    ])
+    fold_parts(nb)
+    assert polish_folds(nb) == [0, 2, 5, 7, 8]
+    prompts = {i: nb.cells[i].metadata.get("mystnb", {}).get("code_prompt_show") for i in (0, 2, 3, 5, 7, 8, 9)}
+    assert prompts == {0: FOLD_LABELS["setup"][0], 2: FOLD_LABELS["setup"][0], 3: None, 5: FOLD_LABELS["figure"][0],
+                       7: FOLD_LABELS["figure"][0], 8: FOLD_LABELS["long"][0], 9: None}
+    assert "NBVAL" not in nb.cells[7].source and nb.cells[7].source.startswith("x = 1")
+    assert nb.cells[9].metadata["tags"] == ["remove-input"]
+
+
+@pytest.mark.parametrize(
+    "text,table",
+    [
+        ("PROVEN: p p̄ = 1\nWITNESSED: |q| = 1 at 200 points, max error 1e-15", False),
+        ("smooth      circular blend: max 1\nsmooth         slerp chain: 2\nsmooth               SQUAD: 3", True),
+        ("a\n" + "-" * 30 + "\nb", True),
+        ("one  two\nthree  four", False),  # two aligned lines are not a table yet
+    ],
+)
+def test_is_text_table(text, table):
+    assert is_text_table(text) is table
+
+
+def test_mark_text_tables_tags_only_cells_that_print_a_table():
+    nb = v4.new_notebook(cells=[
+        v4.new_code_cell("t", outputs=[v4.new_output("stream", name="stdout", text="a   1\nb   2\nc   3\n")]),
+        v4.new_code_cell("v", outputs=[v4.new_output("stream", name="stdout", text="PROVEN: x = x\n")]),
+        v4.new_code_cell("r", outputs=[v4.new_output("execute_result", data={"text/plain": "k  1\nl  2\nm  3"})]),
+    ])
+    assert mark_text_tables(nb) == [0, 2]
+    assert mark_text_tables(nb) == [0, 2] and nb.cells[0].metadata["tags"] == [TEXT_TABLE_TAG]  # once
+
+
+@pytest.mark.parametrize(
+    "title,plain",
+    [
+        (r"02 — Problem 2: $-\log(pq^{-1}) = \log(qp^{-1})$", "02 — Problem 2: −log(pq⁻¹) = log(qp⁻¹)"),
+        (r"03 — Problem 3: logarithms of \(pq\) and \(qp\)", "03 — Problem 3: logarithms of pq and qp"),
+        (r"$\theta_{1} \ne \pi$", "θ₁ ≠ π"),
+        ("plain", "plain"),
+    ],
+)
+def test_plain_title(title, plain):
+    assert plain_title(title) == plain

@@ -339,3 +339,20 @@ setTimeout(function () {
     assert remote == []
     body = BeautifulSoup(dom, "html.parser").body
     assert int(body.get("data-frame", "0")) >= 3  # 200 ms per frame: about 5 frames in 1.1 s
+
+
+def test_titles_are_plain_text_nbval_markers_hidden_and_folds_say_what_the_code_is(real_book):
+    folder = real_book[0].parent
+    for stem in REAL_PAGES:
+        soup = BeautifulSoup((folder / f"{stem}.html").read_text(encoding="utf-8"), "html.parser")
+        title = soup.title.get_text()
+        assert not re.search(r"[$\\]", title), title  # no TeX in the tab or the print header
+        code = " ".join(pre.get_text() for pre in soup.select("div.cell_input pre"))
+        assert "NBVAL_" not in code, stem
+        # a fold's summary holds its "Show …" and "Hide …" prompts
+        folds = soup.select("details.hide.above-input > summary")
+        labels = {s.get_text(" ", strip=True).split(" Hide ")[0] for s in folds}
+        assert labels <= {"Show the computation", "Show the code of the check", "Show the imports and set-up",
+                          "Show the code of the figure", "Show the code"} and labels, (stem, labels)
+    soup = BeautifulSoup((folder / "02_log_inverse.html").read_text(encoding="utf-8"), "html.parser")
+    assert soup.title.get_text().startswith("02 — Problem 2: −log(pq⁻¹) = log(qp⁻¹)")

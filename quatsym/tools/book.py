@@ -64,6 +64,10 @@ __all__ = [
     "canonical_name",
     "api_pages",
     "api_page",
+    "FOLD_LABELS",
+    "LONG_CELL",
+    "polish_folds",
+    "plain_title",
     "TEXT_TABLE_TAG",
     "is_text_table",
     "mark_text_tables",
@@ -967,6 +971,138 @@ def api_page(package: str = "quatsym") -> str:
     return api_pages(package)["api/index.md"]
 
 
+#: Fold prompts of the cells :func:`polish_folds` folds or relabels: (show, hide).
+FOLD_LABELS = {
+    "setup": ("Show the imports and set-up", "Hide the imports and set-up"),
+    "figure": ("Show the code of the figure", "Hide the code of the figure"),
+    "long": ("Show the code", "Hide the code"),
+}
+#: A code cell outside the folded parts is folded when it is longer than this (lines).
+LONG_CELL = 15
+_NBVAL_MARK = re.compile(r"^[ \t]*# ?NBVAL_[A-Z_]+[ \t]*\n?", re.M)
+
+
+def _fold(cell: Any, labels: tuple[str, str]) -> None:
+    tags = cell.metadata.setdefault("tags", [])
+    if "hide-input" not in tags:
+        tags.append("hide-input")
+    cell.metadata.setdefault("mystnb", {}).update(code_prompt_show=labels[0], code_prompt_hide=labels[1])
+
+
+def polish_folds(nb: Any) -> list[int]:
+    """Make a page's folds consistent and their labels say what the code is, in place.
+
+    After :func:`fold_parts`: the code cells before the first part (the
+    imports and set-up) and every cell of imports only are folded in every notebook; a folded cell that draws
+    a figure says so (:data:`FOLD_LABELS`); a code cell outside the folded parts
+    longer than :data:`LONG_CELL` lines is folded (plotting code); and nbval's
+    ``# NBVAL_…`` markers, which are for the test run, not for readers, are
+    removed from the code.  A cell that carries a hide or remove tag of its
+    own keeps it.
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        The notebook of a page (changed in place).
+
+    Returns
+    -------
+    list of int
+        The indices of the cells folded or relabelled.
+
+    Examples
+    --------
+    >>> import nbformat
+    >>> v4 = nbformat.v4
+    >>> figure = v4.new_code_cell('# NBVAL_IGNORE_OUTPUT\\nplot()', outputs=[v4.new_output(
+    ...     'display_data', data={'image/png': 'iVBOR'})])
+    >>> nb = v4.new_notebook(cells=[v4.new_code_cell('import quatsym as qs'), v4.new_markdown_cell('## Checks'),
+    ...                             figure])
+    >>> fold_parts(nb), polish_folds(nb)
+    ([2], [0, 2])
+    >>> nb.cells[0].metadata.mystnb['code_prompt_show'], nb.cells[2].metadata.mystnb['code_prompt_show']
+    ('Show the imports and set-up', 'Show the code of the figure')
+    >>> nb.cells[2].source
+    'plot()'
+    """
+    changed = []
+    started = False
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type == "markdown":
+            started = started or any(_PART.match(text) for _, text in _headings("".join(cell.source)))
+            continue
+        if cell.cell_type != "code":
+            continue
+        cell.source = _NBVAL_MARK.sub("", "".join(cell.source))
+        tags = cell.metadata.get("tags", [])
+        ours = "hide-input" in tags and "code_prompt_show" in cell.metadata.get("mystnb", {})
+        if not _HIDE_TAGS.isdisjoint(tags) and not ours:
+            continue  # the notebook's own choice
+        figure = any("image/png" in o.get("data", {}) for o in cell.get("outputs", []))
+        imports = all(line.startswith(("import ", "from ", "#")) or not line.strip()
+                      for line in cell.source.splitlines())
+        if not started or (imports and not ours):
+            _fold(cell, FOLD_LABELS["figure" if figure else "setup"])
+        elif figure and (ours or cell.source.count("\n") >= LONG_CELL):
+            _fold(cell, FOLD_LABELS["figure"])
+        elif not ours and cell.source.count("\n") >= LONG_CELL:
+            _fold(cell, FOLD_LABELS["long"])
+        else:
+            continue
+        changed.append(i)
+    return changed
+
+
+_SUPERSCRIPT = str.maketrans("0123456789+-=()nti", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿᵗⁱ")
+_SUBSCRIPT = str.maketrans("0123456789+-=()", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎")
+_TEX_WORDS = {r"\cdot": "·", r"\times": "×", r"\neq": "≠", r"\ne": "≠", r"\le": "≤", r"\ge": "≥", r"\pi": "π",
+              r"\theta": "θ", r"\omega": "ω", r"\infty": "∞", r"\,": " ", r"\;": " ", r"\ ": " ", r"\quad": " "}
+
+
+def plain_title(title: str) -> str:
+    """A heading with ``$…$`` formulas as plain text, for where no math is typeset (a browser tab).
+
+    Parameters
+    ----------
+    title : str
+        A page's title, as written (TeX between dollars).
+
+    Returns
+    -------
+    str
+        The title with each formula's TeX turned into text: commands as their names or
+        symbols, ``^{…}`` / ``_{…}`` as super- and subscripts where Unicode has them.
+
+    Examples
+    --------
+    >>> plain_title(r"02 — Problem 2: $-\\log(pq^{-1}) = \\log(qp^{-1})$")
+    '02 — Problem 2: −log(pq⁻¹) = log(qp⁻¹)'
+    >>> plain_title("03 — logarithms of $pq$ and $qp$"), plain_title("no math"), plain_title("$e^{x y}$")
+    ('03 — logarithms of pq and qp', 'no math', 'e^(x y)')
+    >>> plain_title(r"of \\(pq\\) and \\(q^{-1}\\)")
+    'of pq and q⁻¹'
+    """
+
+    def text(tex: str) -> str:
+        for word, sym in _TEX_WORDS.items():
+            tex = re.sub(re.escape(word) + r"(?![A-Za-z])", sym, tex)
+
+        def script(s: re.Match) -> str:
+            body = s.group(2) if s.group(2) is not None else s.group(3)
+            table = _SUPERSCRIPT if s.group(1) == "^" else _SUBSCRIPT
+            mapped = body.translate(table)
+            if all(a != b for a, b in zip(body, mapped, strict=True)):
+                return mapped
+            return f"{s.group(1)}({body})"  # no Unicode script for some character
+
+        tex = re.sub(r"([\^_])(?:\{([^{}]*)\}|(\w))", script, tex)
+        tex = re.sub(r"\\([A-Za-z]+)", r"\1", tex).replace("{", "").replace("}", "")
+        return tex.replace("-", "−")
+
+    # $…$ as written, \(…\) as Sphinx renders a title's math
+    return re.sub(r"\$\$?(.+?)\$\$?|\\\((.+?)\\\)", lambda m: text(m.group(1) or m.group(2)), title)
+
+
 #: The tag (a CSS class ``tag_…`` on the cell) of a cell whose printed output is a text table.
 TEXT_TABLE_TAG = "quatsym-text-table"
 _ALIGNED = re.compile(r"\S {2,}\S")
@@ -1130,6 +1266,7 @@ def stage(reports: Iterable[Any], source: Path, *, readme: Path | None = None, d
         shutil.copyfile(src, source / dest)
     for report, entry in zip(reports, entries, strict=True):
         page = prepare_notebook(report, entry)
+        polish_folds(page)
         mark_text_tables(page)
         nbformat.write(page, source / entry.name)
     if run is None:
