@@ -13,6 +13,8 @@ from the PyPI package ``django-static-mathjax`` (SVG output, a single file),
 the theme's own scripts, styles and icon fonts, and the notebooks' figures.
 """
 
+from pathlib import Path
+
 project = "quatsym"
 author = "the quatsym authors"
 copyright = "the quatsym authors (MIT licence)"
@@ -30,6 +32,10 @@ extensions = [
 
 # Every cross-reference must resolve (with -W, one that does not fails the build).
 nitpicky = True
+if not (Path(__file__).parent / "api").is_dir():
+    # A book staged without the API pages (build_book(api=False), for other notebooks or the
+    # tests): the glossary's references to the API have no target and show as code.
+    nitpick_ignore_regex = [(r"py:.*", r"quatsym(\..*)?")]
 
 # ---------------------------------------------------------------- notebooks
 # The pages show the notebooks exactly as `quatsym verify` executed them: never re-run.

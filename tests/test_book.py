@@ -454,10 +454,11 @@ def test_small_book_folds_solution_and_checks_code(small_book):
     soup = BeautifulSoup((small_book.parent / "01_small.html").read_text(encoding="utf-8"), "html.parser")
     cells = soup.select("div.cell")
     assert len(cells) == 2
-    for cell, part in zip(cells, ("solution", "checks"), strict=True):
+    # the Checks cell draws a figure: its fold says so (polish_folds)
+    for cell, prompt in zip(cells, (FOLDED_PARTS["solution"][0], FOLD_LABELS["figure"][0]), strict=True):
         fold = cell.select_one("details.hide.above-input")
         assert fold is not None and not fold.has_attr("open")
-        assert fold.select_one("summary").get_text(" ", strip=True).startswith(FOLDED_PARTS[part][0])
+        assert fold.select_one("summary").get_text(" ", strip=True).startswith(prompt)
         assert fold.select_one("div.cell_input") is not None  # the code is inside the fold
         assert cell.select_one("div.cell_output") is not None  # the output is not
         assert cell.select_one("div.cell_output").find_parent("details") is None
