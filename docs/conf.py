@@ -13,6 +13,8 @@ from the PyPI package ``django-static-mathjax`` (SVG output, a single file),
 the theme's own scripts, styles and icon fonts, and the notebooks' figures.
 """
 
+from pathlib import Path
+
 project = "quatsym"
 author = "the quatsym authors"
 copyright = "the quatsym authors (MIT licence)"
@@ -21,9 +23,19 @@ html_title = "quatsym — worked solutions"
 extensions = [
     "myst_nb",  # notebooks (and markdown pages) through MyST
     "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",  # the tables of the API overview (no generated stub pages)
     "sphinx.ext.mathjax",
     "numpydoc",  # the docstrings' Parameters / Returns / Examples sections
+    "sphinx_copybutton",  # a copy button on each code cell and example
+    "sphinxcontrib.bibtex",  # the references page, from references.bib
 ]
+
+# Every cross-reference must resolve (with -W, one that does not fails the build).
+nitpicky = True
+if not (Path(__file__).parent / "api").is_dir():
+    # A book staged without the API pages (build_book(api=False), for other notebooks or the
+    # tests): the glossary's references to the API have no target and show as code.
+    nitpick_ignore_regex = [(r"py:.*", r"quatsym(\..*)?")]
 
 # ---------------------------------------------------------------- notebooks
 # The pages show the notebooks exactly as `quatsym verify` executed them: never re-run.
@@ -39,7 +51,13 @@ exclude_patterns = ["**.ipynb_checkpoints"]
 # ---------------------------------------------------------------- math, offline
 # Relative to _static: the staging step copies MathJax there (see the module docstring).
 mathjax_path = "mathjax/tex-svg-full.js"
-mathjax4_config = {"svg": {"fontCache": "global"}}
+# The menu's Accessibility items would load MathJax components that are not bundled (the
+# explorer, speech rules): the explorer is off and _static/quatsym-mathjax.js disables the
+# submenu; the assistive MathML for screen readers (part of tex-svg-full.js) stays on.
+mathjax4_config = {
+    "svg": {"fontCache": "global"},
+    "options": {"menuOptions": {"settings": {"explorer": False, "assistiveMml": True}}},
+}
 
 # ---------------------------------------------------------------- API reference
 autodoc_default_options = {"members": True, "member-order": "bysource"}
@@ -50,11 +68,24 @@ autodoc_typehints = "none"
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
+autosummary_generate = False
+
+# ---------------------------------------------------------------- references, glossary
+bibtex_bibfiles = ["references.bib"]
+bibtex_default_style = "plain"
+
+# ---------------------------------------------------------------- copy buttons
+# Copy the code, not the prompts or the doctest output.
+copybutton_prompt_text = r">>> |\.\.\. "
+copybutton_prompt_is_regexp = True
+copybutton_only_copy_prompt_lines = True
 
 # ---------------------------------------------------------------- the theme
 html_theme = "sphinx_book_theme"
 html_static_path = ["_static"]
 html_css_files = ["quatsym.css"]
+html_favicon = "_static/favicon.svg"
+html_js_files = [("quatsym-mathjax.js", {"defer": "defer"})]
 html_theme_options = {
     "home_page_in_toc": True,
     "show_navbar_depth": 1,
@@ -63,6 +94,9 @@ html_theme_options = {
     "use_repository_button": False,
     "launch_buttons": {},  # no Binder / Colab / JupyterHub links
     "show_prev_next": True,
+    # One search field, in the sidebar: no header bar with a second one.
+    "navbar_persistent": [],
+    "navbar_end": [],
 }
 html_last_updated_fmt = None
 
@@ -79,3 +113,65 @@ def setup(app):
         lines[:] = literal_bars(lines)
 
     app.connect("autodoc-process-docstring", escape_bars, priority=600)  # after numpydoc (500)
+
+    # A reference to a re-exported name (qs.slerp, quatsym.witness) or a bare name of the
+    # package resolves to the one entry, in the module that defines it.
+    from quatsym.tools.book import canonical_name
+
+    def resolve_alias(app, env, node, contnode):
+        if node.get("refdomain") != "py":
+            return None
+        target = canonical_name(node["reftarget"], node.get("py:module"))
+        if target is None or target == node["reftarget"]:
+            return None
+        py = env.get_domain("py")
+        for reftype in (node["reftype"], "obj"):
+            found = py.resolve_xref(env, node["refdoc"], app.builder, reftype, target, node, contnode)
+            if found is not None:
+                return found
+        return None
+
+    app.connect("missing-reference", resolve_alias)
+
+    # The browser tab and the print header show no typeset math: their title is plain text.
+    from quatsym.tools.book import plain_title
+
+    def plain_titles(app, pagename, templatename, context, doctree):
+        if context.get("title"):
+            context["title"] = plain_title(context["title"])
+
+    app.connect("html-page-context", plain_titles)
+    app.connect("warn-missing-reference", pending_nitpicks)
+
+
+# ---------------------------------------------------------------- TEMPORARY (issue 19)
+# The docstrings of these modules were being rewritten in parallel when the reference became
+# nitpicky; their unresolved references are listed, with the fix for each, in the notes of
+# issue 19 (issue19_remaining.md). Until they are fixed, an unresolved reference *in their
+# docstrings* is not a warning; every other page and module is nitpicky. Remove this list and
+# pending_nitpicks (and its connect above) once the list is empty.
+PENDING_NITPICK_MODULES = {
+    "quatsym", "quatsym.blend", "quatsym.interpolation", "quatsym.kinds", "quatsym.numeric",
+    "quatsym.interop", "quatsym.circle", "quatsym.bezier", "quatsym.verify",
+    "quatsym.verify.assumptions", "quatsym.verify.kernel", "quatsym.verify.proof",
+    "quatsym.verify.refusal", "quatsym.verify.search", "quatsym.verify.witness",
+}
+
+
+def pending_nitpicks(app, domain, node):
+    """True (no warning) for an unresolved reference inside a docstring of a pending module.
+
+    QUATSYM_NITPICK_ALL=1 in the environment shows them all (the list for the later pass)."""
+    import os
+    import sys
+
+    source = node.source or ""
+    if os.environ.get("QUATSYM_NITPICK_ALL"):
+        return None
+    if "<autosummary>" in source:  # a docstring's first sentence, in a table of its module
+        return True if node.get("py:module") in PENDING_NITPICK_MODULES else None
+    if ":docstring of " not in source:
+        return None
+    documented = source.rsplit(":docstring of ", 1)[1]
+    modules = [m for m in sys.modules if m.startswith("quatsym") and (documented + ".").startswith(m + ".")]
+    return True if modules and max(modules, key=len) in PENDING_NITPICK_MODULES else None

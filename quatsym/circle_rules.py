@@ -70,12 +70,15 @@ def case_rule(
 
     Parameters
     ----------
-    case : CircleCase (or its value).
-    u, u1, u2 : the vectors q₀ − C, q₁ − C, q₂ − C (Quaternions, 4-sequences or arrays).
+    case : CircleCase or int
+        The case (or its value).
+    u, u1, u2 : Quaternion, sequence or array
+        The vectors q₀ − C, q₁ − C, q₂ − C.
 
     Returns
     -------
-    (v, beta, theta) : v a sympy Quaternion (non-float input) or array (4,).
+    tuple
+        ``(v, beta, theta)``: v a sympy Quaternion (for non-float input) or an array (4,).
 
     Examples
     --------
@@ -103,12 +106,15 @@ def homework_rule(
 
     Parameters
     ----------
-    case : CircleCase (or its value), the case the points are in.
-    u, u1, u2 : the vectors q₀ − C, q₁ − C, q₂ − C (symbols allowed; float → numpy).
+    case : CircleCase or int
+        The case the points are in (or its value).
+    u, u1, u2 : Quaternion, sequence or array
+        The vectors q₀ − C, q₁ − C, q₂ − C (symbols allowed; float input gives numpy results).
 
     Returns
     -------
-    (v, theta) : v a sympy Quaternion (non-float input) or array (4,).
+    tuple
+        ``(v, theta)``: v a sympy Quaternion (for non-float input) or an array (4,).
 
     Examples
     --------
@@ -149,10 +155,14 @@ class RandomCircleTriples(Sampler):
 
     Parameters
     ----------
-    max_center : float in [0, 1), bound on |C|.
-    gap : float in (0, π/4), the least angular distance between q₀, q₁, q₂.
-    near_opposite : float in [0, 1], fraction of rows with a₁ or a₂ at or near π.
-    offset : float in (0, gap), the near miss ``π ± offset``.
+    max_center : float, optional
+        The bound on |C|, in [0, 1).
+    gap : float, optional
+        The least angular distance between q₀, q₁, q₂, in (0, π/4).
+    near_opposite : float, optional
+        The fraction of rows with a₁ or a₂ at or near π, in [0, 1].
+    offset : float, optional
+        The near miss ``π ± offset``, in (0, gap).
 
     Raises
     ------
@@ -187,6 +197,11 @@ class RandomCircleTriples(Sampler):
         )
 
     def draw(self, rng: np.random.Generator, n: int) -> NDArray[np.float64]:
+        """``n`` rows of 14 numbers: a center C, an orthonormal pair e₁, e₂ ⊥ C, and the angles a₁, a₂.
+
+        The circle is C + r(cos a e₁ + sin a e₂), r = √(1 − |C|²); q₀ is at a = 0, q₁ and q₂ at a₁
+        and a₂ (:meth:`RandomCircleTriples.points` makes the three points of each row).
+        """
         c = rng.standard_normal((n, 4))
         c *= rng.uniform(0, self.max_center, (n, 1)) / np.linalg.norm(c, axis=1, keepdims=True)
         frame = np.linalg.qr(np.concatenate([c[:, :, None], rng.standard_normal((n, 4, 2))], axis=2))[0]
@@ -211,7 +226,7 @@ class RandomCircleTriples(Sampler):
 
     @staticmethod
     def points(rows: ArrayLike) -> tuple[NDArray[np.float64], ...]:
-        """(q0, q1, q2), arrays (n, 4), from rows drawn by :meth:`draw`."""
+        """(q0, q1, q2), arrays (n, 4), from rows drawn by :meth:`RandomCircleTriples.draw`."""
         rows = np.asarray(rows, dtype=float)
         c, e1, e2 = rows[:, 0:4], rows[:, 4:8], rows[:, 8:12]
         r = np.sqrt(1 - np.sum(c * c, axis=1))[:, None]
@@ -258,11 +273,13 @@ def circle_rule_errors(triples: ArrayLike) -> NDArray[np.float64]:
 
     Parameters
     ----------
-    triples : array (n, 14), rows of :class:`RandomCircleTriples`.
+    triples : array_like
+        Rows (n, 14) drawn by :meth:`RandomCircleTriples.draw`.
 
     Returns
     -------
-    array (n,)
+    numpy.ndarray
+        The n errors, shape (n,).
 
     Examples
     --------

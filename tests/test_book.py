@@ -22,23 +22,33 @@ from markdown_it import MarkdownIt
 import quatsym
 from quatsym.tools import book
 from quatsym.tools.book import (
+    API_GROUPS,
+    FOLD_LABELS,
     FOLDED_PARTS,
     MATHJAX_PATH,
+    TEXT_TABLE_TAG,
     BookBuildError,
     BookEntry,
     api_page,
+    api_pages,
     book_order,
     build_book,
+    canonical_name,
     cell_anchor,
     fold_parts,
     index_entries,
     index_page,
+    is_text_table,
     literal_bars,
+    mark_text_tables,
     markdown_escape,
     mathjax_source,
     notebook_title,
+    plain_title,
+    polish_folds,
     prepare_notebook,
     readme_descriptions,
+    run_info,
 )
 from quatsym.tools.runner import NotebookReport, execute, find_notebooks
 
@@ -271,11 +281,23 @@ def test_index_page_lines_count_and_toctree():
         BookEntry("00_a.ipynb", "00_a.html", "the $a$ case", "verified in this run", True),
         BookEntry("01_b.ipynb", "01_b.html", "the b case", "FAILED (error: *x*)", False),
     ]
-    page = index_page(entries)
+    run = {"date": "2026-12-19 00:00 UTC", "commit": "0123abc", "python": "CPython 3.11.2", "platform": "Linux-6"}
+    page = index_page(entries, run=run)
     assert "2 notebooks, **1 verified in this run** by `quatsym verify`, 1 not." in page
-    assert "- [`01_b`](01_b.ipynb) — the b case — **FAILED \\(error\\: \\*x\\*\\)**" in page
-    toctree = page.split("```{toctree}")[1]
-    assert toctree.split("\n\n", 1)[1].split("```")[0].split() == ["00_a", "01_b"]
+    assert "The run: 2026\\-12\\-19 00\\:00 UTC, commit `0123abc`, CPython 3\\.11\\.2 on Linux\\-6." in page
+    assert "- [01_b](01_b.ipynb) — the b case — **FAILED \\(error\\: \\*x\\*\\)**" in page
+    for part in ("**Answer**", "**Solution**", "**Checks**", "{term}`PROVEN`", "{term}`WITNESSED`"):
+        assert part in page
+    notebooks, reference = page.split("```{toctree}")[1:]
+    assert notebooks.split("\n\n", 1)[1].split("```")[0].split() == ["00_a", "01_b"]
+    assert reference.split("\n\n", 1)[1].split("```")[0].split() == ["api/index", "glossary", "references"]
+    assert "api/index" not in index_page(entries, api=False) and "The run:" not in index_page(entries, api=False)
+
+
+def test_run_info_names_the_commit_of_a_checkout_and_says_when_there_is_none(tmp_path):
+    info = run_info()
+    assert re.fullmatch(r"[0-9a-f]{12}( \+ local changes)?", info["commit"]), info
+    assert run_info(tmp_path)["commit"] == "unknown (not a git checkout)"
 
 
 #: (docstring line, the line escaped) in order; None: left as it is.
@@ -298,18 +320,52 @@ def test_literal_bars_escapes_prose_only():
     assert literal_bars(lines) == [line if escaped is None else escaped for line, escaped in DOCSTRING_BARS]
 
 
-def test_api_page_documents_every_public_name_under_its_module():
-    page = api_page()
-    documented = re.findall(r"^\.\. (?:autoclass|autofunction|autodata|py:class):: (\S+)$", page, re.M)
-    short = [name.rsplit(".", 1)[-1] for name in documented]
-    assert sorted(short) == sorted(quatsym.__all__)
-    sections = dict(re.findall(r"^## `(\S+)`\n(.*?)(?=^## |\Z)", page, re.M | re.S))
-    assert ".. autoclass:: quatsym.CircularBlend" in sections["quatsym.blend"]
-    assert ".. autofunction:: quatsym.circle_through" in sections["quatsym.circle"]
-    assert ".. autodata:: quatsym.circle.CIRCLE_TOLERANCE" in sections["quatsym.circle"]
-    assert ".. py:class:: Quaternion" in sections["quatsym.algebra"]  # sympy's, not documented again
-    # quatsym.bezier is a module and a function: the module is not indexed twice.
-    assert ".. automodule:: quatsym.bezier\n   :no-members:\n   :no-index:" in page
+def test_api_pages_document_every_public_name_once_under_its_module():
+    pages = api_pages()
+    documented = [
+        name
+        for text in pages.values()
+        for name in re.findall(r"^\.\. (?:autoclass|autofunction|autodata|py:class):: (\S+)$", text, re.M)
+    ]
+    assert len(documented) == len(set(documented))  # each object has one entry
+    modules = [m for ms in API_GROUPS.values() for m in ms]
+    assert sorted(pages) == sorted(["api/index.md", *(f"api/{m}.md" for m in modules)])
+    for modname in modules:
+        text = pages[f"api/{modname}.md"]
+        assert text.startswith(f"# {modname}\n") and f".. automodule:: {modname}\n   :no-members:" in text
+        assert f"{{mod}}`{modname}`" in pages["api/index.md"]
+    # every name of quatsym.__all__ is documented on the page of the module that defines it
+    resolved = {canonical_name(f"quatsym.{n}") for n in quatsym.__all__}
+    in_pages = {f"quatsym.algebra.{n}" if n == "Quaternion" else n for n in documented}
+    assert resolved - in_pages == set()
+    assert ".. autoclass:: quatsym.blend.CircularBlend" in pages["api/quatsym.blend.md"]
+    assert ".. autodata:: quatsym.circle.CIRCLE_TOLERANCE" in pages["api/quatsym.circle.md"]
+    assert ".. py:class:: Quaternion" in pages["api/quatsym.algebra.md"]  # sympy's, not documented again
+    assert ".. autofunction:: quatsym.numeric.slerp" in pages["api/quatsym.numeric.md"]
+    assert "### From {mod}`quatsym.verify.proof`" in pages["api/quatsym.verify.md"]  # re-exports, by origin
+    assert api_page() == pages["api/index.md"]
+
+
+@pytest.mark.parametrize(
+    "target,module,expected",
+    [
+        ("qs.slerp", None, "quatsym.interpolation.slerp"),
+        ("qn.slerp", None, "quatsym.numeric.slerp"),
+        ("qm.rotation_angle", None, "quatsym.measures.rotation_angle"),
+        ("quatsym.witness", None, "quatsym.verify.witness.witness"),
+        ("~quatsym.CircularBlend.segment_expr", None, "quatsym.blend.CircularBlend.segment_expr"),
+        ("slerp", "quatsym.numeric", "quatsym.numeric.slerp"),
+        ("slerp", "quatsym.algebra", "quatsym.interpolation.slerp"),
+        ("quatsym.bezier", None, "quatsym.bezier.bezier"),  # the function quatsym re-exports, not the module
+        ("quatsym.verify.search", None, "quatsym.verify.search"),
+        ("quatsym.CIRCLE_TOLERANCE", None, "quatsym.circle.CIRCLE_TOLERANCE"),
+        ("numpy.ndarray", None, None),
+        ("quatsym.no_such_name", None, None),
+        ("qs.CircularBlend.no_such_method", None, None),
+    ],
+)
+def test_canonical_name_of_aliases_and_re_exports(target, module, expected):
+    assert canonical_name(target, module) == expected
 
 
 def test_mathjax_source_missing_package_says_how_to_install(monkeypatch):
@@ -402,8 +458,8 @@ def test_small_book_index_lines_and_counts(small_book):
     article = soup.select_one("article")
     assert "2 notebooks, 1 verified in this run by quatsym verify, 1 not." in text_of(article)
     lines = [text_of(li) for li in article.select("li")]
-    assert lines[0].startswith("01_small — proves") and lines[0].endswith("— verified in this run")
-    assert lines[1].startswith("02_stored — A small page — FAILED (error: DeadKernelError: kernel died")
+    assert lines[0].startswith("A small page — proves") and lines[0].endswith("— verified in this run")
+    assert lines[1].startswith("A small page — FAILED (error: DeadKernelError: kernel died")
     hrefs = [a["href"] for a in article.select("li a")]
     assert hrefs[:2] == ["01_small.html", "02_stored.html"]
 
@@ -433,10 +489,11 @@ def test_small_book_folds_solution_and_checks_code(small_book):
     soup = BeautifulSoup((small_book.parent / "01_small.html").read_text(encoding="utf-8"), "html.parser")
     cells = soup.select("div.cell")
     assert len(cells) == 2
-    for cell, part in zip(cells, ("solution", "checks"), strict=True):
+    # the Checks cell draws a figure: its fold says so (polish_folds)
+    for cell, prompt in zip(cells, (FOLDED_PARTS["solution"][0], FOLD_LABELS["figure"][0]), strict=True):
         fold = cell.select_one("details.hide.above-input")
         assert fold is not None and not fold.has_attr("open")
-        assert fold.select_one("summary").get_text(" ", strip=True).startswith(FOLDED_PARTS[part][0])
+        assert fold.select_one("summary").get_text(" ", strip=True).startswith(prompt)
         assert fold.select_one("div.cell_input") is not None  # the code is inside the fold
         assert cell.select_one("div.cell_output") is not None  # the output is not
         assert cell.select_one("div.cell_output").find_parent("details") is None
@@ -537,3 +594,62 @@ def test_verify_fails_with_a_message_when_the_book_cannot_be_built(tmp_path, cap
     err = capsys.readouterr().err
     assert "quatsym verify: the book was not built: the staging folder" in err
     assert "is not one this command wrote" in err
+
+
+def test_polish_folds_sets_up_figures_long_cells_and_removes_nbval_markers():
+    figure_out = [v4.new_output("display_data", data={"image/png": "iVBOR"})]
+    nb = v4.new_notebook(cells=[
+        v4.new_code_cell("import numpy as np"),
+        v4.new_markdown_cell("## Answer"),
+        v4.new_code_cell("from quatsym import numeric as qn"),  # imports only, in the Answer part
+        v4.new_code_cell("answer = 1"),  # an Answer's code stays shown
+        v4.new_markdown_cell("## Checks"),
+        v4.new_code_cell("plot()", outputs=figure_out),
+        v4.new_markdown_cell("## Summary"),
+        v4.new_code_cell("# NBVAL_IGNORE_OUTPUT\n" + "x = 1\n" * 20, outputs=figure_out),
+        v4.new_code_cell("y = 2\n" * 20),
+        v4.new_code_cell("own()", metadata={"tags": ["remove-input"]}),
+    ])
+    fold_parts(nb)
+    assert polish_folds(nb) == [0, 2, 5, 7, 8]
+    prompts = {i: nb.cells[i].metadata.get("mystnb", {}).get("code_prompt_show") for i in (0, 2, 3, 5, 7, 8, 9)}
+    assert prompts == {0: FOLD_LABELS["setup"][0], 2: FOLD_LABELS["setup"][0], 3: None, 5: FOLD_LABELS["figure"][0],
+                       7: FOLD_LABELS["figure"][0], 8: FOLD_LABELS["long"][0], 9: None}
+    assert "NBVAL" not in nb.cells[7].source and nb.cells[7].source.startswith("x = 1")
+    assert nb.cells[9].metadata["tags"] == ["remove-input"]
+
+
+@pytest.mark.parametrize(
+    "text,table",
+    [
+        ("PROVEN: p p̄ = 1\nWITNESSED: |q| = 1 at 200 points, max error 1e-15", False),
+        ("smooth      circular blend: max 1\nsmooth         slerp chain: 2\nsmooth               SQUAD: 3", True),
+        ("a\n" + "-" * 30 + "\nb", True),
+        ("one  two\nthree  four", False),  # two aligned lines are not a table yet
+    ],
+)
+def test_is_text_table(text, table):
+    assert is_text_table(text) is table
+
+
+def test_mark_text_tables_tags_only_cells_that_print_a_table():
+    nb = v4.new_notebook(cells=[
+        v4.new_code_cell("t", outputs=[v4.new_output("stream", name="stdout", text="a   1\nb   2\nc   3\n")]),
+        v4.new_code_cell("v", outputs=[v4.new_output("stream", name="stdout", text="PROVEN: x = x\n")]),
+        v4.new_code_cell("r", outputs=[v4.new_output("execute_result", data={"text/plain": "k  1\nl  2\nm  3"})]),
+    ])
+    assert mark_text_tables(nb) == [0, 2]
+    assert mark_text_tables(nb) == [0, 2] and nb.cells[0].metadata["tags"] == [TEXT_TABLE_TAG]  # once
+
+
+@pytest.mark.parametrize(
+    "title,plain",
+    [
+        (r"02 — Problem 2: $-\log(pq^{-1}) = \log(qp^{-1})$", "02 — Problem 2: −log(pq⁻¹) = log(qp⁻¹)"),
+        (r"03 — Problem 3: logarithms of \(pq\) and \(qp\)", "03 — Problem 3: logarithms of pq and qp"),
+        (r"$\theta_{1} \ne \pi$", "θ₁ ≠ π"),
+        ("plain", "plain"),
+    ],
+)
+def test_plain_title(title, plain):
+    assert plain_title(title) == plain
