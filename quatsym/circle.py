@@ -90,6 +90,8 @@ __all__ = [
     "CONDITION_LIMIT",
     "CircleCase",
     "Circle",
+    "CircleWorking",
+    "circle_working",
     "circle_through",
     "bisector_center",
     "circumcenter",
@@ -757,3 +759,163 @@ def stereographic(q: QuaternionLike | ArrayLike) -> sympy.Matrix | NDArray[np.fl
     if sympy.sympify(den).is_zero:
         raise ValueError("stereographic projection from -1 is undefined at q = -1")
     return sympy.Matrix([x, y, z]).applyfunc(lambda c: _simp(c / den))
+
+
+# --------------------------------------------------------------------------
+# the working of steps 1–2 by hand, for a worked solution
+# --------------------------------------------------------------------------
+
+
+_RULES = (
+    r"$u_1 = -u$: $v = -w_2$, $\beta = \pi$, $\theta = 2\pi - \alpha_2$",
+    r"$u_2 = -u$: $v = w_1$, $\beta = \alpha_1$, $\theta = \alpha_2 = \pi$",
+    r"$w_1 = -w_2$: $v = w_1$, $\beta = \alpha_1$, $\theta = 2\pi - \alpha_2$",
+    r"$w_1 = w_2$, $\lvert q_0 - q_1\rvert < \lvert q_0 - q_2\rvert$: "
+    r"$v = w_1$, $\beta = \alpha_1$, $\theta = \alpha_2$",
+    r"$w_1 = w_2$, $\lvert q_0 - q_1\rvert > \lvert q_0 - q_2\rvert$: "
+    r"$v = -w_2$ (corrected), $\beta = 2\pi - \alpha_1$, $\theta = 2\pi - \alpha_2$",
+)
+
+
+def _latex_quaternion(q: Quaternion) -> str:
+    """``a + b i + c j + d k`` in LaTeX, zero components left out."""
+    terms = []
+    for c, unit in zip(components(q), ("", "i", "j", "k"), strict=True):
+        c = sympy.nsimplify(c) if not isinstance(c, sympy.Basic) else c
+        if c == 0:
+            continue
+        text = sympy.latex(c)
+        if unit and c == 1:
+            text = ""
+        elif unit and c == -1:
+            text = "-"
+        elif unit and isinstance(c, sympy.Add):
+            text = rf"\left({text}\right)"
+        terms.append(text + (rf"\,{unit}" if unit and text not in ("", "-") else unit))
+    if not terms:
+        return "0"
+    return " + ".join(terms).replace("+ - ", "- ").replace("+ -", "- ")
+
+
+@dataclass(frozen=True)
+class CircleWorking:
+    """Every intermediate value of homework steps 1–2 for one exact triple q₀, q₁, q₂.
+
+    Step 1: ``M₁, M₂`` (midpoints), ``d₁, d₂`` (bisector directions; the
+    homework's step-1 w₁, w₂), ``lam`` (λ of ``C = M₁ + λ d₂``), ``center``.
+    Step 2: ``u = q₀ − C``, ``u₁, u₂``, ``w₁, w₂`` (length |u|; ``None`` where
+    ``uₖ = −u``), ``alpha1, alpha2`` (αₖ = ∠(u, uₖ)), ``dist1, dist2``
+    (``|q₀ − qₖ|²``), the ``case``, and the corrected rule's ``v, beta, theta``
+    (those of :func:`circle_through`).  :meth:`markdown` typesets it as a table.
+    Build one with :func:`circle_working`.
+    """
+
+    q0: Quaternion
+    q1: Quaternion
+    q2: Quaternion
+    M1: Quaternion
+    M2: Quaternion
+    d1: Quaternion
+    d2: Quaternion
+    lam: Any
+    center: Quaternion
+    u: Quaternion
+    u1: Quaternion
+    u2: Quaternion
+    w1: Quaternion | None
+    w2: Quaternion | None
+    alpha1: Any
+    alpha2: Any
+    dist1: Any
+    dist2: Any
+    case: CircleCase
+    v: Quaternion
+    beta: Any
+    theta: Any
+
+    def markdown(self) -> str:
+        """The working as a caption (the case) and a two-column Markdown table with LaTeX."""
+        q = _latex_quaternion
+        rows = [
+            ("$q_0,\\ q_1,\\ q_2$", f"${q(self.q0)}$, ${q(self.q1)}$, ${q(self.q2)}$"),
+            ("$M_1,\\ M_2$", f"${q(self.M1)}$, ${q(self.M2)}$"),
+            ("$d_1,\\ d_2$", f"${q(self.d1)}$, ${q(self.d2)}$"),
+            ("$\\lambda$, $C = M_1 + \\lambda d_2$", f"${sympy.latex(self.lam)}$, ${q(self.center)}$"),
+            ("$u,\\ u_1,\\ u_2$", f"${q(self.u)}$, ${q(self.u1)}$, ${q(self.u2)}$"),
+            ("$w_1,\\ w_2$", ", ".join("undefined ($u_k = -u$)" if w is None else f"${q(w)}$"
+                                      for w in (self.w1, self.w2))),
+            ("$\\alpha_1,\\ \\alpha_2$", f"${sympy.latex(self.alpha1)}$, ${sympy.latex(self.alpha2)}$"),
+            ("$\\lvert q_0 - q_1\\rvert^2,\\ \\lvert q_0 - q_2\\rvert^2$",
+             f"${sympy.latex(self.dist1)}$, ${sympy.latex(self.dist2)}$"),
+            ("rule", _RULES[self.case.value]),
+            ("$v$; $\\beta$, $\\theta$", f"${q(self.v)}$; ${sympy.latex(self.beta)}$, ${sympy.latex(self.theta)}$"),
+        ]
+        caption = "**Case " + _RULES[self.case.value].split(": ")[0] + "**\n\n"
+        return caption + "| quantity | value |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in rows)
+
+    def _repr_markdown_(self) -> str:
+        return self.markdown()
+
+
+def circle_working(q0: QuaternionLike, q1: QuaternionLike, q2: QuaternionLike) -> CircleWorking:
+    """The working of homework steps 1–2 for exact, distinct unit q₀, q₁, q₂.
+
+    Step 1 by the homework's formulas (``dₖ``, ``λ``, ``C = M₁ + λ d₂``),
+    step 2 by its definitions (``wₖ = |u| pₖ/|pₖ|``, ``αₖ = ∠(u, uₖ)``); the
+    case, ``v``, β and θ are :func:`circle_through`'s (corrected rule).
+
+    Parameters
+    ----------
+    q0, q1, q2 : exact distinct unit quaternions (as for :func:`circle_through`).
+
+    Returns
+    -------
+    CircleWorking
+
+    Raises
+    ------
+    ValueError
+        for float input (the working is exact) and as :func:`circle_through`.
+
+    Examples
+    --------
+    >>> h = sympy.Rational(1, 2)
+    >>> W = circle_working((h, h, h, h), (h, -h, h, h), (h, h, -h, h))
+    >>> W.lam, W.center, W.case.name
+    (1/2, 1/2 + 0*i + 0*j + 1/2*k, 'OPPOSITE_SIDES')
+    >>> W.w1, W.w2, W.alpha1, W.alpha2
+    (0 + (-1/2)*i + 1/2*j + 0*k, 0 + 1/2*i + (-1/2)*j + 0*k, pi/2, pi/2)
+    >>> W.markdown().splitlines()[0]
+    '**Case $w_1 = -w_2$**'
+    >>> W.markdown().splitlines()[7]
+    '| $\\\\lambda$, $C = M_1 + \\\\lambda d_2$ | $\\\\frac{1}{2}$, $\\\\frac{1}{2} + \\\\frac{1}{2}\\\\,k$ |'
+    """
+    if _float_input(q0, q1, q2):
+        raise ValueError("circle_working is exact: pass exact points (integers, Rationals, sympy numbers)")
+    circle = circle_through(q0, q1, q2)
+    p0, p1, p2 = (Quaternion(*components(as_quaternion(q))) for q in (q0, q1, q2))
+
+    def dot(a: Quaternion, b: Quaternion) -> Any:
+        return sympy.simplify(sum(x * y for x, y in zip(components(a), components(b), strict=True)))
+
+    def simp(a: Quaternion) -> Quaternion:
+        return Quaternion(*[sympy.simplify(c) for c in components(a)])
+
+    v1, v2 = p1 - p0, p2 - p1
+    g11, g22, g12 = dot(v1, v1), dot(v2, v2), dot(v1, v2)
+    d1, d2 = simp(v1 - v2 * (g12 / g22)), simp(v2 - v1 * (g12 / g11))
+    lam = sympy.simplify(g11 * (g12 + g22) / (2 * (g11 * g22 - g12**2)))
+    M1, M2 = simp((p0 + p1) * sympy.Rational(1, 2)), simp((p1 + p2) * sympy.Rational(1, 2))
+    center = simp(M1 + d2 * lam)
+    u, u1, u2 = simp(p0 - center), simp(p1 - center), simp(p2 - center)
+    r2 = dot(u, u)
+    w: list[Quaternion | None] = []
+    for uk in (u1, u2):
+        pk = simp(uk - u * (dot(uk, u) / r2))
+        w.append(None if dot(pk, pk) == 0 else simp(pk * sympy.sqrt(r2 / dot(pk, pk))))
+    alpha1, alpha2 = (sympy.simplify(sympy.atan2(sympy.sqrt(sympy.simplify(r2 * dot(uk, uk) - dot(u, uk) ** 2)),
+                                                 dot(u, uk))) for uk in (u1, u2))
+    return CircleWorking(
+        p0, p1, p2, M1, M2, d1, d2, lam, center, u, u1, u2, w[0], w[1], alpha1, alpha2,
+        dot(v1, v1), dot(p2 - p0, p2 - p0), circle.case, circle.v, circle.beta, circle.theta,
+    )

@@ -495,3 +495,24 @@ def test_bool_input_is_a_type_error():
         bisector_center((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, True, 0), check=False)
     with pytest.raises(TypeError, match="q0 must be a quaternion"):
         circumcenter("abcd", (0, 1, 0, 0), (0, 0, 1, 0))
+
+
+def test_circle_working_matches_the_circle_and_the_homework_steps():
+    h = sympy.Rational(1, 2)
+    q0, q1, q2 = (h, h, h, h), (h, -h, -h, h), (h, -h, h, h)  # q1 opposite q0
+    W = qs.circle_working(q0, q1, q2)
+    C = qs.circle_through(q0, q1, q2)
+    assert (W.case, W.center, W.v, W.beta, W.theta) == (C.case, C.center, C.v, C.beta, C.theta)
+    assert W.w1 is None and W.w2 is not None and W.lam == 0 and W.alpha1 == sympy.pi
+    assert qs.dot(W.d2, W.q1 - W.q0) == 0 and qs.dot(W.d1, W.q2 - W.q1) == 0
+    assert W.M1 + W.d2 * W.lam == W.center and qs.norm_squared(W.w2) == qs.norm_squared(W.u)
+    text = W.markdown()
+    assert text.startswith("**Case $u_1 = -u$**") and "undefined ($u_k = -u$)" in text
+    assert W._repr_markdown_() == text
+
+
+def test_circle_working_is_exact_only():
+    with pytest.raises(ValueError, match="exact"):
+        qs.circle_working(np.array([1.0, 0, 0, 0]), np.array([0.0, 1, 0, 0]), np.array([0.0, 0, 1, 0]))
+    with pytest.raises(ValueError, match="coincident"):
+        qs.circle_working((1, 0, 0, 0), (1, 0, 0, 0), (0, 1, 0, 0))
