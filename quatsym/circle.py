@@ -806,7 +806,8 @@ class CircleWorking:
     Step 2: ``u = q₀ − C``, ``u₁, u₂``, ``w₁, w₂`` (length |u|; ``None`` where
     ``uₖ = −u``), ``alpha1, alpha2`` (αₖ = ∠(u, uₖ)), ``dist1, dist2``
     (``|q₀ − qₖ|²``), the ``case``, and the corrected rule's ``v, beta, theta``
-    (those of :func:`circle_through`).  :meth:`markdown` typesets it as a table.
+    (those of :func:`circle_through`).  :meth:`markdown` typesets it as a Markdown
+    table, :meth:`latex` (the notebook display) as a LaTeX array.
     Build one with :func:`circle_working`.
     """
 
@@ -853,8 +854,35 @@ class CircleWorking:
         caption = "**Case " + _RULES[self.case.value].split(": ")[0] + "**\n\n"
         return caption + "| quantity | value |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in rows)
 
-    def _repr_markdown_(self) -> str:
-        return self.markdown()
+    def latex(self) -> str:
+        r"""The working as a LaTeX display: a two-column ``array`` (quantity, value), one value a row."""
+        q, lx = _latex_quaternion, sympy.latex
+        case, rule = _RULES_LATEX[self.case.value]
+        w = [r"\text{undefined: } u_k = -u" if wk is None else q(wk) for wk in (self.w1, self.w2)]
+        rows = [
+            (r"\text{case}", case), ("q_0", q(self.q0)), ("q_1", q(self.q1)), ("q_2", q(self.q2)),
+            ("M_1", q(self.M1)), ("M_2", q(self.M2)), ("d_1", q(self.d1)), ("d_2", q(self.d2)),
+            (r"\lambda", lx(self.lam)), (r"C = M_1 + \lambda d_2", q(self.center)),
+            ("u", q(self.u)), ("u_1", q(self.u1)), ("u_2", q(self.u2)), ("w_1", w[0]), ("w_2", w[1]),
+            (r"\alpha_1,\ \alpha_2", rf"{lx(self.alpha1)},\quad {lx(self.alpha2)}"),
+            (r"|q_0 - q_1|^2,\ |q_0 - q_2|^2", rf"{lx(self.dist1)},\quad {lx(self.dist2)}"),
+            (r"\text{rule}", rule), ("v", q(self.v)), (r"\beta,\ \theta", rf"{lx(self.beta)},\quad {lx(self.theta)}"),
+        ]
+        body = r" \\ ".join(f"{a} & {b}" for a, b in rows)
+        return rf"$$\begin{{array}}{{r|l}} {body} \end{{array}}$$"
+
+    def _repr_latex_(self) -> str:
+        return self.latex()
+
+
+_RULES_LATEX = (
+    ("u_1 = -u", r"v = -w_2,\ \beta = \pi,\ \theta = 2\pi - \alpha_2"),
+    ("u_2 = -u", r"v = w_1,\ \beta = \alpha_1,\ \theta = \alpha_2 = \pi"),
+    ("w_1 = -w_2", r"v = w_1,\ \beta = \alpha_1,\ \theta = 2\pi - \alpha_2"),
+    (r"w_1 = w_2,\ |q_0 - q_1| < |q_0 - q_2|", r"v = w_1,\ \beta = \alpha_1,\ \theta = \alpha_2"),
+    (r"w_1 = w_2,\ |q_0 - q_1| > |q_0 - q_2|",
+     r"v = -w_2\ \text{(corrected)},\ \beta = 2\pi - \alpha_1,\ \theta = 2\pi - \alpha_2"),
+)
 
 
 def circle_working(q0: QuaternionLike, q1: QuaternionLike, q2: QuaternionLike) -> CircleWorking:
@@ -885,6 +913,8 @@ def circle_working(q0: QuaternionLike, q1: QuaternionLike, q2: QuaternionLike) -
     (1/2, 1/2 + 0*i + 0*j + 1/2*k, 'OPPOSITE_SIDES')
     >>> W.w1, W.w2, W.alpha1, W.alpha2
     (0 + (-1/2)*i + 1/2*j + 0*k, 0 + 1/2*i + (-1/2)*j + 0*k, pi/2, pi/2)
+    >>> W.latex().startswith('$$\\\\begin{array}{r|l} \\\\text{case} & w_1 = -w_2')
+    True
     >>> W.markdown().splitlines()[0]
     '**Case $w_1 = -w_2$**'
     >>> W.markdown().splitlines()[7]

@@ -508,7 +508,9 @@ def test_circle_working_matches_the_circle_and_the_homework_steps():
     assert W.M1 + W.d2 * W.lam == W.center and qs.norm_squared(W.w2) == qs.norm_squared(W.u)
     text = W.markdown()
     assert text.startswith("**Case $u_1 = -u$**") and "undefined ($u_k = -u$)" in text
-    assert W._repr_markdown_() == text
+    shown = W._repr_latex_()  # what a notebook displays
+    assert shown == W.latex() and shown.startswith("$$\\begin{array}") and shown.endswith("\\end{array}$$")
+    assert "\\text{undefined: } u_k = -u" in shown and "u_1 = -u" in shown
 
 
 def test_circle_working_is_exact_only():
