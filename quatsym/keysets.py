@@ -39,6 +39,7 @@ __all__ = [
     "HardKeys",
     "hard_keys",
     "small_circle",
+    "gentle_walks",
 ]
 
 #: turn-angle ranges (degrees) of :func:`stratified_keys`: gentle, moderate, sharp, reversing.
@@ -51,6 +52,31 @@ def _relative_log(p: Floats, q: Floats) -> Floats:
     r = numeric.multiply(numeric.conjugate(p), q)
     r = np.where(r[..., :1] < 0, -r, r)
     return numeric.log(r)
+
+
+def gentle_walks(k0: ArrayLike, e: ArrayLike, r: ArrayLike, step: float = 0.3) -> Floats:
+    """Walks k_{j+1} = k_j exp(step·(e + r_j/2)) from draws of a witness's samplers: keys (N, len(r) + 1, 4).
+
+    ``k0`` (N, 4) unit quaternions, ``e`` (N, 3) and each ``r[j]`` (N, 3) unit
+    vectors (``r`` of shape (m, N, 3)).  The step axes e + r_j/2 differ from
+    e by at most 30°, so consecutive axes turn by at most 60° and every step
+    is a rotation by 2·step·|e + r_j/2| ∈ [step, 3·step] — keys that never
+    turn back, on which :class:`quatsym.CircularBlend` takes no fallback for
+    moderate steps (notebooks 06 and 07 witness the method's continuity on them).
+
+    >>> rng = np.random.default_rng(0)
+    >>> unit = lambda a: a / np.linalg.norm(a, axis=-1, keepdims=True)
+    >>> k = gentle_walks(unit(rng.normal(size=(3, 4))), unit(rng.normal(size=(3, 3))), unit(rng.normal(size=(4, 3, 3))))
+    >>> k.shape, bool(np.allclose(np.linalg.norm(k, axis=-1), 1))
+    ((3, 5, 4), True)
+    >>> bool(np.degrees(step_and_turn(k)[1]).max() <= 60)
+    True
+    """
+    keys = [numeric.as_quaternions(k0)]
+    e_ = np.asarray(e, dtype=float)
+    for rj in np.asarray(r, dtype=float):
+        keys.append(numeric.multiply(keys[-1], numeric.exp(step * (e_ + rj / 2))))
+    return np.stack(keys, axis=-2)
 
 
 def step_and_turn(keys: ArrayLike) -> tuple[Floats, Floats]:

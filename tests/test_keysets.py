@@ -87,3 +87,19 @@ def test_small_circle_refuses_non_orthonormal_frames():
         small_circle(e[0], e[0], e[1], 0.5, [0.0])
     assert np.allclose(np.linalg.norm(small_circle(e[0], e[1], e[2], 0.5, np.linspace(0, 6, 7)), axis=-1), 1)
     assert np.allclose(qn.norm(small_circle(e[0], e[1], e[2], 0.5, [1.0])), 1)
+
+
+def test_gentle_walks_turn_by_at_most_60_degrees_and_take_no_fallback():
+    import quatsym as qs
+    from quatsym.keysets import gentle_walks
+
+    rng = np.random.default_rng(3)
+    unit = lambda a: a / np.linalg.norm(a, axis=-1, keepdims=True)  # noqa: E731
+    n = 300
+    keys = gentle_walks(qn.random_unit_quaternions(n, seed=3), unit(rng.normal(size=(n, 3))),
+                        unit(rng.normal(size=(4, n, 3))))
+    assert keys.shape == (n, 5, 4) and np.allclose(np.linalg.norm(keys, axis=-1), 1)
+    phi, psi = step_and_turn(keys)
+    assert np.degrees(psi).max() <= 60 + 1e-9
+    assert np.all((phi >= 0.3 - 1e-12) & (phi <= 0.9 + 1e-12))  # rotation angle 2·0.3·|e + r/2| ∈ [0.3, 0.9]
+    assert not any(qs.CircularBlend(k).fallbacks for k in keys)
