@@ -16,8 +16,11 @@ printed output), installed by uv and rebuilt when ``pyproject.toml``,
 ``constraints.txt`` or the interpreter change.  Then ``pytest quatsym tests``
 runs there with pytest-xdist, except :data:`ONLY_ON_MAIN_PYTHON`: the book's
 Sphinx build and the browser checks of its pages, which render the notebooks
-and take half of the unit-test time; they stay, with nbval's comparison of the
-notebooks, on the pinned 3.11 environment of ``make test``.
+and take half of the unit-test time, and the Coq check of the notebooks'
+certificates (it re-executes every notebook; Coq's verdict does not depend on
+the Python, and ``--verify`` executes the notebooks on each version anyway);
+they stay, with nbval's comparison of the notebooks, on the pinned 3.11
+environment of ``make test``.
 
 Exit status: 1 if a found version's set-up, tests or verification fail.  A version that is
 not found on this machine is reported as NOT TESTED at the end but does not
@@ -40,7 +43,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 EXTRAS = ".[notebooks,test,reference,docs]"
 #: Test files run only by the main (3.11) suite: the book and its pages in headless Chromium.
-ONLY_ON_MAIN_PYTHON = ("tests/test_book.py", "tests/test_book_pages.py", "tests/test_animation.py")
+ONLY_ON_MAIN_PYTHON = ("tests/test_book.py", "tests/test_book_pages.py", "tests/test_animation.py", "tests/test_coq.py")
 
 
 def _say(text: str) -> None:
