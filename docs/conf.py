@@ -36,6 +36,13 @@ if not (Path(__file__).parent / "api").is_dir():
     # A book staged without the API pages (build_book(api=False), for other notebooks or the
     # tests): the glossary's references to the API have no target and show as code.
     nitpick_ignore_regex = [(r"py:.*", r"quatsym(\..*)?")]
+# Classes of other projects that appear in a type alias's "alias of …" line (autodoc writes it
+# for quatsym.methods.Method): numpy, sympy and scipy install no objects.inv, and the build
+# loads nothing from the network, so these have no target and show as code, not links.
+nitpick_ignore = [
+    ("py:class", name)
+    for name in ("collections.abc.Callable", "numpy.ndarray", "numpy.dtype", "numpy.float64")
+]
 
 # ---------------------------------------------------------------- notebooks
 # The pages show the notebooks exactly as `quatsym verify` executed them: never re-run.
@@ -141,37 +148,4 @@ def setup(app):
             context["title"] = plain_title(context["title"])
 
     app.connect("html-page-context", plain_titles)
-    app.connect("warn-missing-reference", pending_nitpicks)
 
-
-# ---------------------------------------------------------------- TEMPORARY (issue 19)
-# The docstrings of these modules were being rewritten in parallel when the reference became
-# nitpicky; their unresolved references are listed, with the fix for each, in the notes of
-# issue 19 (issue19_remaining.md). Until they are fixed, an unresolved reference *in their
-# docstrings* is not a warning; every other page and module is nitpicky. Remove this list and
-# pending_nitpicks (and its connect above) once the list is empty.
-PENDING_NITPICK_MODULES = {
-    "quatsym", "quatsym.blend", "quatsym.interpolation", "quatsym.kinds", "quatsym.numeric",
-    "quatsym.interop", "quatsym.circle", "quatsym.bezier", "quatsym.verify",
-    "quatsym.verify.assumptions", "quatsym.verify.kernel", "quatsym.verify.proof",
-    "quatsym.verify.refusal", "quatsym.verify.search", "quatsym.verify.witness",
-}
-
-
-def pending_nitpicks(app, domain, node):
-    """True (no warning) for an unresolved reference inside a docstring of a pending module.
-
-    QUATSYM_NITPICK_ALL=1 in the environment shows them all (the list for the later pass)."""
-    import os
-    import sys
-
-    source = node.source or ""
-    if os.environ.get("QUATSYM_NITPICK_ALL"):
-        return None
-    if "<autosummary>" in source:  # a docstring's first sentence, in a table of its module
-        return True if node.get("py:module") in PENDING_NITPICK_MODULES else None
-    if ":docstring of " not in source:
-        return None
-    documented = source.rsplit(":docstring of ", 1)[1]
-    modules = [m for m in sys.modules if m.startswith("quatsym") and (documented + ".").startswith(m + ".")]
-    return True if modules and max(modules, key=len) in PENDING_NITPICK_MODULES else None

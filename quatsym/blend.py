@@ -496,7 +496,7 @@ class CircularBlend:
     hold, flat, reversal, antipodal : ``"slerp"`` (default) or ``"raise"``,
         the fallback for each input class of the table.
     extrapolate : ``"raise"`` (default: t outside the domain, beyond
-        :data:`quatsym.interpolation.END_ULPS` ulps, is a ValueError) or ``"clamp"`` (t is clamped
+        ``END_ULPS`` = 64 ulps of the domain's scale, is a ValueError) or ``"clamp"`` (t is clamped
         to the domain: B is the end key there, its derivatives 0).
 
     Attributes
@@ -972,7 +972,7 @@ class CircularBlend:
 
         (B̄′B′ = |B′|² is real, so dω_body/dt = 2 Im(B̄ B″), and α_space = R α_body.)
         B″ is the second derivative through slerp and the arcs
-        (:func:`quatsym.numeric.slerp_second_derivative`), divided by the
+        (``quatsym.numeric.slerp_second_derivative``), divided by the
         segment's duration squared; a knot uses segment i, like :meth:`derivative`.
 
         >>> B = CircularBlend(np.array([[1., 0, 0, 0], [0, 0, 0, 1]]))   # constant ω

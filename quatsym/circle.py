@@ -44,7 +44,7 @@ The homework sets ``v = w₂`` in the last case; that puts q₂ at ``t = α₂``
 before q₁, and ``C(2π − α₂)`` is then the mirror image of q₂, not q₂ — the
 correct choice is ``v = −w₂`` (the table above; tested).
 
-One implementation of this logic (:func:`_construct`) serves both paths; only
+One implementation of this logic (``_construct``) serves both paths; only
 the arithmetic *backend* differs:
 
 * **exact** (rational / algebraic numbers, integer numpy arrays, sympy

@@ -1,7 +1,7 @@
 """Interoperation with other quaternion conventions: scalar-last arrays and scipy rotations.
 
 quatsym is **scalar first**, ``(w, x, y, z)``, and lives on S³, where ``q``
-and ``−q`` are different points.  :mod:`scipy.spatial.transform` is
+and ``−q`` are different points.  ``scipy.spatial.transform`` is
 **scalar last**, ``(x, y, z, w)``, and works with rotations, where ``q`` and
 ``−q`` are the same (``Rotation.as_quat`` may return either sign).  This
 module converts between the two and provides the sign-aware helpers needed to

@@ -14,10 +14,10 @@ built only from :func:`quatsym.numeric.slerp`, ``log``, ``exp`` and
 scipy ``Rotation``), the parameter ``t`` runs over the key times ``[t₀,
 tₙ₋₁]`` (``times=``, default ``0 … n − 1``) with ``q(tᵢ) = qᵢ``; a float
 ``t`` gives shape (4,), an array (m,) gives (m, 4); non-finite ``t`` or ``t``
-outside the domain by more than :data:`END_ULPS` ulps raises ``ValueError``
+outside the domain by more than ``END_ULPS`` = 64 ulps raises ``ValueError``
 (``extrapolate="clamp"`` holds the end keys instead).  Each curve has
 ``domain``, ``derivative`` (dq/dt), ``angular_velocity(t, frame)`` and
-``angular_acceleration(t, frame)``, all analytic (:func:`angular_acceleration_of`
+``angular_acceleration(t, frame)``, all analytic (``angular_acceleration_of``
 is the finite-difference reference they are tested against):
 
 * :class:`SlerpChain` — piecewise slerp (C⁰ at the keys);

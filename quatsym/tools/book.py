@@ -772,17 +772,25 @@ def _line_of(obj: Any) -> int:
 
 
 #: The modules whose pages make up the API reference, in the overview's order: the package
-#: (its re-exported names), the exact/symbolic path, the float path, the proof engine, tools.
+#: (its re-exported names), the exact/symbolic path, the float path, the comparison library of
+#: notebooks 07 and 08, the proof engine, tools.
 API_GROUPS = {
     "The package": ["quatsym"],
     "Quaternions, exact and symbolic": [
-        "quatsym.algebra", "quatsym.exponential", "quatsym.calculus", "quatsym.interpolation",
+        "quatsym.algebra", "quatsym.exponential", "quatsym.calculus", "quatsym.keys", "quatsym.interpolation",
         "quatsym.bezier", "quatsym.blend", "quatsym.circle", "quatsym.circle_rules",
     ],
-    "Floats, measures and conversions": ["quatsym.kinds", "quatsym.numeric", "quatsym.measures", "quatsym.interop"],
+    "Floats, measures and conversions": [
+        "quatsym.kinds", "quatsym.numeric", "quatsym.measures", "quatsym.bounds", "quatsym.interop",
+    ],
+    "The comparison of the curves (notebooks 07 and 08)": [
+        "quatsym.motions", "quatsym.products", "quatsym.bspline", "quatsym.methods", "quatsym.keysets",
+        "quatsym.shape", "quatsym.convergence", "quatsym.energy", "quatsym.locality", "quatsym.sweeps",
+    ],
     "The proof engine": [
-        "quatsym.verify", "quatsym.verify.proof", "quatsym.verify.search", "quatsym.verify.kernel",
-        "quatsym.verify.assumptions", "quatsym.verify.witness", "quatsym.verify.refusal",
+        "quatsym.verify", "quatsym.verify.proof", "quatsym.verify.search", "quatsym.verify.polyview",
+        "quatsym.verify.kernel", "quatsym.verify.coq", "quatsym.verify.assumptions", "quatsym.verify.witness",
+        "quatsym.verify.refusal",
     ],
     "Tools": ["quatsym.tools.animation", "quatsym.tools.runner", "quatsym.tools.book", "quatsym.tools.cli"],
 }

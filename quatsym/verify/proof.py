@@ -69,13 +69,21 @@ class Proof:
     side conditions ``D ≠ 0``; :attr:`reason` says why a claim was not proven.
     """
 
+    #: The claim's label, as printed on the verdict's first line.
     claim: str
+    #: The assumptions it was proven under (:class:`~quatsym.verify.assumptions.Constraint` objects).
     given: tuple
+    #: The residual of each component of ``lhs − rhs`` (all 0 when PROVEN).
     residuals: list
+    #: The claim's shape: ``()`` for a scalar, ``("quaternion",)``, ``("matrix", rows, columns)`` …
     shape: tuple = ()
+    #: The certificate the kernel accepted (None unless PROVEN).
     certificate: Certificate | None = None
+    #: The side conditions ``D ≠ 0`` the proof needs (the denominators it divided by).
     conditions: tuple = ()
+    #: The declared symbol assumptions the kernel could use, as text (``r > 0``, ``n even`` …).
     declared: tuple = ()
+    #: Why the claim was not proven (None when it was).
     reason: str | None = None
     _accepted: object = field(default=None, repr=False, compare=False)
     _claimed: tuple = field(default=(), repr=False, compare=False)

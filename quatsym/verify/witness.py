@@ -71,7 +71,7 @@ WITNESS_MARGIN = 0.1
 
 
 class Sampler:
-    """Draws ``n`` points of some set as an array of shape ``(n, dim)``; :meth:`special` lists special points."""
+    """Draws ``n`` points of some set as an array of shape ``(n, dim)``; :meth:`Sampler.special` lists others."""
 
     dim: int = 1
     description: str = ""
@@ -123,7 +123,9 @@ class UnitQuaternions(_UnitSphere):
     """
 
     dim, sphere, points = 4, "S³", "unit quaternions"
+    #: The eight units ±1, ±i, ±j, ±k (the default special points).
     UNITS = tuple(tuple(s * float(i == k) for i in range(4)) for k in range(4) for s in (1, -1))
+    #: The six pure units ±i, ±j, ±k (for a claim that excludes q = ±1).
     PURE_UNITS = UNITS[2:]
 
     def __init__(self, special: Sequence[Sequence[float]] = UNITS) -> None:
