@@ -245,14 +245,17 @@ def lin(a: Point, b: Point, t: Parameter) -> Point:
 
     Parameters
     ----------
-    a, b : control points of one kind (scalars, sympy Matrices of one shape,
+    a, b : scalar, sympy.Matrix, sympy.Quaternion or numpy.ndarray
+        Control points of one kind (scalars, sympy Matrices of one shape,
         sympy Quaternions, or numpy arrays of one shape ``(..., dim)``).
-    t : real number or sympy expression; for numpy points also an array,
+    t : float, sympy.Expr or numpy.ndarray
+        A real number or sympy expression; for numpy points also an array,
         broadcast as ``t[..., None]`` against the coordinate axis.
 
     Returns
     -------
-    The point on the line, of the same kind as ``a`` and ``b``.
+    point
+        The point on the line, of the same kind as ``a`` and ``b``.
 
     Raises
     ------
@@ -292,15 +295,19 @@ def bezier(points: Sequence[Point], t: Parameter, *, interpolate: Interpolate | 
 
     Parameters
     ----------
-    points : non-empty sequence of control points of one kind (see :func:`lin`).
-    t : real scalar, or for numpy points an array (see :func:`lin`).
-    interpolate : optional callable ``f(a, b, t)`` used in place of ``lin``
+    points : sequence of points
+        A non-empty sequence of control points of one kind (see :func:`lin`).
+    t : float, sympy.Expr or numpy.ndarray
+        A real scalar, or for numpy points an array (see :func:`lin`).
+    interpolate : callable, optional
+        ``f(a, b, t)``, used in place of ``lin``
         (e.g. :func:`quatsym.numeric.slerp` for a spherical de Casteljau).  It
         does its own checking: the points and ``t`` are passed on unchanged.
 
     Returns
     -------
-    The point B(t), of the same kind as the control points.
+    point
+        The point B(t), of the same kind as the control points.
 
     Raises
     ------
@@ -374,14 +381,20 @@ def parabolic_blend(
 
     Parameters
     ----------
-    P0, P3 : end points; Q1, Q2 : corner points — all of one kind (see :func:`lin`).
-    t : real scalar, or for numpy points an array (see :func:`lin`).
-    interpolate : optional callable ``f(a, b, t)`` used in place of ``lin``
+    P0, P3 : point
+        The end points.
+    Q1, Q2 : point
+        The corner points (all four of one kind, see :func:`lin`).
+    t : float, sympy.Expr or numpy.ndarray
+        A real scalar, or for numpy points an array (see :func:`lin`).
+    interpolate : callable, optional
+        ``f(a, b, t)``, used in place of ``lin``
         (passed the points and ``t`` unchanged; it does its own checking).
 
     Returns
     -------
-    The point γ(t), of the same kind as the inputs.
+    point
+        The point γ(t), of the same kind as the inputs.
 
     Raises
     ------
@@ -422,11 +435,13 @@ def parabolic_blend_controls(P0: Point, Q1: Point, Q2: Point, P3: Point) -> tupl
 
     Parameters
     ----------
-    P0, Q1, Q2, P3 : points of one kind (see :func:`lin`).
+    P0, Q1, Q2, P3 : point
+        The end and corner points, of one kind (see :func:`lin`).
 
     Returns
     -------
-    (P1, P2) : tuple of two points of the same kind.
+    (P1, P2) : tuple
+        The two inner cubic control points, of the same kind.
 
     Raises
     ------
@@ -454,11 +469,13 @@ def parabolic_blend_corners(P0: Point, P1: Point, P2: Point, P3: Point) -> tuple
 
     Parameters
     ----------
-    P0, P1, P2, P3 : cubic control points of one kind (see :func:`lin`).
+    P0, P1, P2, P3 : point
+        The cubic control points, of one kind (see :func:`lin`).
 
     Returns
     -------
-    (Q1, Q2) : tuple of two points of the same kind.
+    (Q1, Q2) : tuple
+        The two corner points, of the same kind.
 
     Raises
     ------

@@ -182,12 +182,15 @@ def rational_quadratic(s: Any, a: Any, b: Any) -> tuple[Any, Any]:
 
     Parameters
     ----------
-    s : float, array or sympy expression, the parameter in [0, 1].
-    a, b : the end slopes φ′(0) and φ′(1); numeric values must be positive.
+    s : float, numpy.ndarray or sympy.Expr
+        The parameter, in [0, 1].
+    a, b : float or sympy.Expr
+        The end slopes φ′(0) and φ′(1); numeric values must be positive.
 
     Returns
     -------
-    (φ(s), φ′(s))
+    (φ(s), φ′(s)) : tuple
+        The value and the derivative, of the kind of ``s``.
 
     Raises
     ------
@@ -232,14 +235,20 @@ def c1_parametrization(s: Any, beta: Any, theta: Any, side: str, share: Any = No
 
     Parameters
     ----------
-    s : float, array or sympy expression in [0, 1].
-    beta, theta : the circle's parameters of its middle and last key,
+    s : float, numpy.ndarray or sympy.Expr
+        The segment's parameter, in [0, 1].
+    beta, theta : float or sympy.Expr
+        The circle's parameters of its middle and last key,
         ``0 < beta < theta``.
-    side : ``"left"`` or ``"right"`` (as in :func:`linear_parametrization`).
+    side : {"left", "right"}
+        Which arc of the circle (as in :func:`linear_parametrization`).
+    share : float or sympy.Expr, optional
+        The circle's share of time on its first arc, ``w`` (default 1/2).
 
     Returns
     -------
-    (τ(s), dτ/ds)
+    (τ(s), dτ/ds) : tuple
+        The circle's parameter and its rate, of the kind of ``s``.
 
     Raises
     ------
@@ -387,10 +396,12 @@ class Fallback:
 
     Attributes
     ----------
-    reason : ``"hold"``, ``"flat"``, ``"reversal"`` or ``"antipodal"`` (the table of
-        :class:`CircularBlend`).
-    keys : the indices (in the user's sequence) of the keys concerned.
-    segments : the segments whose arcs were replaced.
+    reason : {"hold", "flat", "reversal", "antipodal"}
+        The input class (the table of :class:`CircularBlend`).
+    keys : tuple of int
+        The indices (in the user's sequence) of the keys concerned.
+    segments : tuple of int
+        The segments whose arcs were replaced.
     """
 
     reason: str
@@ -476,38 +487,51 @@ class CircularBlend:
 
     Parameters
     ----------
-    keys : (n, 4) array (float64, float32 or float16; integers and sympy
+    keys : array_like, sequence of quaternions or scipy Rotation
+        An (n, 4) array (float64, float32 or float16; integers and sympy
         numbers), a sequence of n unit quaternions (sympy Quaternions or
         4-sequences), or a scipy ``Rotation`` stack; n ≥ 2
         (:func:`quatsym.keys.parse_keys`).  Exact keys (no floats)
         additionally allow exact segment expressions (:meth:`segment_expr`);
         evaluation is always in floats.
-    times : None (0, 1, …, n − 1) or n strictly increasing key times.
-    parametrization : name in :data:`PARAMETRIZATIONS` (default ``"linear"``;
+    times : array_like or None, optional
+        n strictly increasing key times (default ``0, 1, …, n − 1``).
+    parametrization : str, optional
+        A name in :data:`PARAMETRIZATIONS` (default ``"linear"``;
         ``"c1"`` makes the curve C¹ in t at the knots, for any times, see
         :func:`c1_parametrization`).
-    end_condition : name in :data:`END_CONDITIONS` (default ``"circle"``): the
+    end_condition : str, optional
+        A name in :data:`END_CONDITIONS` (default ``"circle"``): the
         rule on the first and last segment (module docstring).
-    scalar_first : bool (default True); ``False`` declares 4-sequences and
-        array rows as ``(x, y, z, w)`` (scipy's order).
-    shortest_path : bool or None (default None: True for a scipy Rotation,
-        False otherwise); ``True`` flips key signs first so that
-        ⟨kᵢ, kᵢ₊₁⟩ ≥ 0 (the same rotations; then ``B(tᵢ) = ±kᵢ``).
-    hold, flat, reversal, antipodal : ``"slerp"`` (default) or ``"raise"``,
-        the fallback for each input class of the table.
-    extrapolate : ``"raise"`` (default: t outside the domain, beyond
-        ``END_ULPS`` = 64 ulps of the domain's scale, is a ValueError) or ``"clamp"`` (t is clamped
-        to the domain: B is the end key there, its derivatives 0).
+    scalar_first : bool, optional
+        ``False`` declares 4-sequences and array rows as ``(x, y, z, w)``
+        (scipy's order); default True.
+    shortest_path : bool or None, optional
+        ``True`` flips key signs first so that ⟨kᵢ, kᵢ₊₁⟩ ≥ 0 (the same
+        rotations; then ``B(tᵢ) = ±kᵢ``); default None: True for a scipy
+        Rotation, False otherwise.
+    hold, flat, reversal, antipodal : {"slerp", "raise"}, optional
+        The fallback for each input class of the table (default ``"slerp"``).
+    extrapolate : {"raise", "clamp"}, optional
+        ``"raise"`` (default: t outside the domain, beyond ``END_ULPS`` = 64
+        ulps of the domain's scale, is a ValueError) or ``"clamp"`` (t is
+        clamped to the domain: B is the end key there, its derivatives 0).
 
     Attributes
     ----------
-    keys : float array (n, 4), scalar first (after any ``shortest_path`` flips).
-    times : float array (n,).
-    domain : (t₀, tₙ₋₁).
-    circles : tuple of the n − 2 float :class:`~quatsym.circle.Circle` objects
+    keys : numpy.ndarray, shape (n, 4)
+        The keys as floats, scalar first (after any ``shortest_path`` flips).
+    times : numpy.ndarray, shape (n,)
+        The key times.
+    domain : tuple of float
+        ``(t₀, tₙ₋₁)``.
+    circles : tuple of Circle
+        The n − 2 float :class:`~quatsym.circle.Circle` objects
         (circle j through keys j, j+1, j+2; NaN entries for degenerate triples).
-    fallbacks : tuple of :class:`Fallback`.
-    exact_keys : tuple of sympy Quaternions, or None for float keys.
+    fallbacks : tuple of Fallback
+        Every replacement made (:class:`Fallback`).
+    exact_keys : tuple of sympy.Quaternion or None
+        The exact keys, or None for float keys.
 
     Raises
     ------

@@ -174,7 +174,8 @@ class CumulativeBSpline:
 
     Attributes
     ----------
-    keys, times : the (possibly flipped) keys and their times.
+    keys, times : numpy.ndarray
+        The (possibly flipped) keys (n, 4) and their times (n,).
     control_points : (n + 2, 4)
         p₋₁ … pₙ (the phantom ends included).
     iterations : int

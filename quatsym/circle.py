@@ -680,7 +680,8 @@ def bisector_center(
 
     Parameters
     ----------
-    q0, q1, q2 : quaternions (sympy Quaternions, 4-sequences or arrays (4,)).
+    q0, q1, q2 : Quaternion, sequence or numpy.ndarray
+        The three points (sympy Quaternions, 4-sequences or arrays (4,)).
     check : bool, default True
         ``True``: the points are validated as in :func:`circle_through`
         (unit, finite, distinct, numeric; float: not degenerate).
@@ -694,7 +695,9 @@ def bisector_center(
 
     Returns
     -------
-    sympy Quaternion (non-float input) or numpy array (4,) (float input).
+    Quaternion or numpy.ndarray
+        The center: a sympy Quaternion for non-float input, a numpy array (4,)
+        for float input.
 
     Raises
     ------

@@ -322,7 +322,8 @@ def homework_rule_errors(triples: ArrayLike) -> tuple[NDArray[np.float64], list[
         columns ``|C_hw(θ_hw) − q₂|``, ``|v_hw − c.v|``, ``|C_hw(c.β) − q₁|`` and
         ``|C_hw(θ_hw) − q₂′|``, ``q₂′ = C + 2(u₂·u/|u|²)u − u₂`` the mirror image of
         q₂ across the line through C along u.
-    cases : list of CircleCase, one per row.
+    cases : list of CircleCase
+        One per row.
 
     Examples
     --------

@@ -133,13 +133,17 @@ class ConvergenceStudy:
     Attributes
     ----------
     methods : tuple of str
-    spacings : (levels,)
-    time, shape : (methods, motions, levels)
+        The methods' names, in the order of the arrays' first axis.
+    spacings : numpy.ndarray, shape (levels,)
+        The key spacing h at each level.
+    time, shape : numpy.ndarray, shape (methods, motions, levels)
         Max error over the whole span (radians); NaN where the method refused the keys.
-    time_interior, shape_interior : (methods, motions, levels)
+    time_interior, shape_interior : numpy.ndarray, shape (methods, motions, levels)
         The same over the interior window.
-    refused : dict method ↦ list of (motion, level, message)
-    window : (lo, hi), the interior window.
+    refused : dict
+        method ↦ list of ``(motion, level, message)``: the keys each method refused.
+    window : tuple of float
+        ``(lo, hi)``, the interior window.
     """
 
     methods: tuple[str, ...]
@@ -200,9 +204,12 @@ def convergence_study(
 
     Parameters
     ----------
-    motions : RotationProduct with one batch axis (e.g. :func:`~quatsym.motions.random_motions`)
-    methods : name ↦ method (default :data:`~quatsym.methods.METHODS`)
-    span, segments, levels : as :func:`~quatsym.motions.key_ladder`
+    motions : RotationProduct
+        Motions with one batch axis (e.g. :func:`~quatsym.motions.random_motions`).
+    methods : dict, optional
+        name ↦ method (default :data:`~quatsym.methods.METHODS`).
+    span, segments, levels
+        As for :func:`~quatsym.motions.key_ladder`.
     samples_per_segment : int
         Error samples per segment of the *finest* level (the same t grid at every level).
     window : (lo, hi), optional

@@ -46,6 +46,7 @@ class FairEnergy:
     total : (...,)
         smooth + impulse.
     epsilon : float
+        The time a jump of ω is spread over (the ramp of :func:`fair_energy`).
     """
 
     smooth: Floats

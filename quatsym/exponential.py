@@ -140,10 +140,12 @@ def log(q: QuaternionLike, *, axis: VectorLike | None = None) -> Quaternion:
 
     Parameters
     ----------
-    q : unit quaternion (Quaternion or 4-sequence).  Numeric input must be unit
+    q : Quaternion or sequence
+        A unit quaternion (Quaternion or 4-sequence).  Numeric input must be unit
         (see :func:`quatsym.algebra.require_unit`); symbolic input is taken to
         be unit.
-    axis : optional unit 3-vector.  Only used for ``q = −1``, whose logarithm
+    axis : sequence, optional
+        A unit 3-vector.  Only used for ``q = −1``, whose logarithm
         is not unique; then ``log(−1) = π·axis``.
 
     Raises

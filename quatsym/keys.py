@@ -92,14 +92,22 @@ class Keys:
 
     Attributes
     ----------
-    values : numpy.ndarray (n, 4), float64, scalar first, unit, signs applied.
-    exact : tuple of sympy Quaternions (signs applied), or None for float keys.
-    times : numpy.ndarray (n,), strictly increasing.
-    signs : numpy.ndarray (n,), the σᵢ = ±1 applied by ``shortest_path``.
+    values : numpy.ndarray, shape (n, 4)
+        The keys as float64 unit rows, scalar first, signs applied.
+    exact : tuple of sympy.Quaternion or None
+        The exact keys (signs applied), or None for float keys.
+    times : numpy.ndarray, shape (n,)
+        The key times, strictly increasing.
+    signs : numpy.ndarray, shape (n,)
+        The signs σᵢ = ±1 applied by ``shortest_path``.
     shortest_path : bool
-    dtype : the float dtype the keys came in (float64 for exact keys).
-    tolerance : the unit tolerance they were checked with (:func:`unit_tolerance`).
-    from_rotation : bool, whether they came from a scipy Rotation.
+        Whether signs were flipped so that ⟨qᵢ, qᵢ₊₁⟩ ≥ 0.
+    dtype : numpy.dtype
+        The float dtype the keys came in (float64 for exact keys).
+    tolerance : float
+        The unit tolerance they were checked with (:func:`unit_tolerance`).
+    from_rotation : bool
+        Whether they came from a scipy Rotation.
     """
 
     values: Floats
@@ -208,18 +216,26 @@ def parse_keys(
 
     Parameters
     ----------
-    keys : (n, 4) array or nested sequence (float, integer or sympy numbers),
-        sequence of sympy Quaternions, or a scipy ``Rotation`` stack; n ≥ 2.
-    times : None or n strictly increasing numbers.
-    scalar_first : bool; ``False`` declares rows ``(x, y, z, w)``.
-    shortest_path : bool or None (``None``: True for a Rotation, else False).
-    function : the caller's public name, for messages.
-    exact : whether exact keys are kept exactly (``Keys.exact``); otherwise
+    keys : array_like, sequence of sympy.Quaternion or scipy Rotation
+        An (n, 4) array or nested sequence (float, integer or sympy numbers),
+        a sequence of sympy Quaternions, or a scipy ``Rotation`` stack; n ≥ 2.
+    times : array_like or None, optional
+        n strictly increasing key times (default ``0, 1, …, n − 1``).
+    scalar_first : bool, optional
+        ``False`` declares rows ``(x, y, z, w)``.
+    shortest_path : bool or None, optional
+        Flip signs so that ⟨qᵢ, qᵢ₊₁⟩ ≥ 0 (``None``: True
+        for a Rotation, else False).
+    function : str, optional
+        The caller's public name, for messages.
+    exact : bool, optional
+        Whether exact keys are kept exactly (``Keys.exact``); otherwise
         they are converted to floats.
 
     Returns
     -------
     Keys
+        The parsed keys.
 
     Raises
     ------

@@ -105,9 +105,12 @@ class StratifiedKeys:
 
     Attributes
     ----------
-    keys : (turns, steps, count, n, 4)
-    turn_strata, step_strata : the ranges, degrees
+    keys : numpy.ndarray, shape (turns, steps, count, n, 4)
+        The walks, ``count`` per (turn, step) cell.
+    turn_strata, step_strata : tuple of (float, float)
+        The ranges of each stratum, in degrees.
     seed : int
+        The seed the walks were drawn with.
     """
 
     keys: Floats
@@ -200,10 +203,14 @@ class HardKeys:
     Attributes
     ----------
     name : str
-    keys : (n, 4)
-    times : (n,)
+        The case's name in the gallery.
+    keys : numpy.ndarray, shape (n, 4)
+        The keys, unit quaternions, scalar first.
+    times : numpy.ndarray, shape (n,)
+        Their times.
     note : str
-    truth : (M, 4) or None
+        What is hard about them.
+    truth : numpy.ndarray, shape (M, 4), or None
         Dense samples of the curve the keys were taken from (for the circle case).
     """
 

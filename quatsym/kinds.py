@@ -236,9 +236,12 @@ def require_exact_or_symbolic(function: str, twin: str, /, **inputs: object) -> 
 
     Parameters
     ----------
-    function : the public name of the exact function, e.g. ``"quatsym.slerp"``.
-    twin : the public name of its float twin, e.g. ``"quatsym.numeric.slerp"``.
-    **inputs : the checked arguments by name.
+    function : str
+        The public name of the exact function, e.g. ``"quatsym.slerp"``.
+    twin : str
+        The public name of its float twin, e.g. ``"quatsym.numeric.slerp"``.
+    **inputs : object
+        The checked arguments by name.
 
     Examples
     --------
@@ -325,10 +328,19 @@ def float_array(x: ArrayLike | object, name: str, function: str, twin: str | Non
 
     Parameters
     ----------
-    x : array_like, sympy Quaternion or Matrix, or nested sequences of them.
-    name : the argument's name, for the message.
-    function : the float function's public name, e.g. ``"quatsym.numeric.slerp"``.
-    twin : the exact twin's public name, or ``None`` if there is none.
+    x : array_like, sympy.Quaternion or sympy.Matrix
+        The argument: an array, a sympy Quaternion or Matrix, or nested sequences of them.
+    name : str
+        The argument's name, for the message.
+    function : str
+        The float function's public name, e.g. ``"quatsym.numeric.slerp"``.
+    twin : str or None
+        The exact twin's public name, or ``None`` if there is none.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``x`` as a float64 array.
 
     Examples
     --------

@@ -215,10 +215,12 @@ class RotationProduct:
         span : (lo, hi)
             The time interval searched.
         iterations : int
+            Newton steps taken (default 8).
 
         Returns
         -------
         numpy.ndarray (..., N)
+            The times t*.
 
         Examples
         --------
@@ -316,7 +318,8 @@ class KeyLadder:
         Key times t₀ + j·h at each level.
     keys : tuple of (..., nₗ, 4) arrays
         q(times) at each level (batch axes of the motion first).
-    span : (t₀, t₁)
+    span : tuple of float
+        ``(t₀, t₁)``, the span the keys cover.
     """
 
     spacings: Floats

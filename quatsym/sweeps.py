@@ -126,10 +126,13 @@ class StratifiedSweep:
     Attributes
     ----------
     methods : tuple of str
-    values : dict measure ↦ array (methods, turns, steps, count), NaN where refused
-    refused : (methods, turns, steps) int
+        The methods' names, in the order of the arrays' first axis.
+    values : dict
+        measure ↦ array (methods, turns, steps, count), NaN where refused.
+    refused : numpy.ndarray of int, shape (methods, turns, steps)
         Sequences each method refused.
     keys : StratifiedKeys
+        The key grid measured.
     seconds : float
         Wall time of the sweep.
     """
