@@ -73,6 +73,7 @@ def derivative(q: QuaternionLike, t: sympy.Symbol, n: int = 1) -> Quaternion:
     Returns
     -------
     Quaternion
+        The n-th derivative, componentwise.
 
     Raises
     ------
@@ -124,6 +125,7 @@ def naive_chain_rule(theta: Scalar, v: VectorLike, t: sympy.Symbol) -> Quaternio
     Returns
     -------
     Quaternion
+        exp(θv) · (θv)′ (the naive formula, not the derivative in general).
 
     Examples
     --------

@@ -106,6 +106,7 @@ def to_scipy(q: ArrayLike | QuaternionLike | Sequence[QuaternionLike]) -> Any:
     Parameters
     ----------
     q : array_like (4,) or (n, 4), sympy.Quaternion, or sequence of them
+        Unit quaternions, scalar first.
 
     Returns
     -------
@@ -143,6 +144,7 @@ def from_scipy(rot: Any) -> NDArray[np.float64]:
     Parameters
     ----------
     rot : scipy.spatial.transform.Rotation
+        A single rotation or a stack.
 
     Returns
     -------
@@ -178,10 +180,12 @@ def sign_consistent(keys: ArrayLike | Sequence[QuaternionLike]) -> NDArray[np.fl
     Parameters
     ----------
     keys : array_like (n, 4) or sequence of sympy.Quaternion
+        Unit quaternions, scalar first.
 
     Returns
     -------
     numpy.ndarray, shape (n, 4)
+        The keys ±qᵢ, q₀ unchanged.
 
     Examples
     --------
@@ -200,11 +204,13 @@ def distance_up_to_sign(p: ArrayLike, q: ArrayLike) -> NDArray[np.float64]:
 
     Parameters
     ----------
-    p, q : array_like (..., 4), broadcasting
+    p, q : array_like (..., 4)
+        Quaternions; their leading axes broadcast.
 
     Returns
     -------
     numpy.ndarray, shape (...)
+        d(p, q) for each pair.
 
     Examples
     --------
@@ -230,6 +236,7 @@ class ScipyCurve:
     Parameters
     ----------
     interpolator : scipy Slerp or RotationSpline
+        The interpolator (anything with ``.times`` whose call returns a ``Rotation``).
 
     Examples
     --------

@@ -163,6 +163,7 @@ def as_keys(
     Parameters
     ----------
     keys : array_like (n, 4) or sequence of sympy.Quaternion
+        The keys, n ≥ 2.
     what : str
         The name used in error messages.
     scalar_first : bool
@@ -172,7 +173,8 @@ def as_keys(
 
     Returns
     -------
-    numpy.ndarray, shape (n, 4), scalar first
+    numpy.ndarray, shape (n, 4)
+        The keys as floats, scalar first.
 
     Raises
     ------
@@ -249,6 +251,7 @@ def as_parameter(t: ArrayLike, lo: float, hi: float) -> tuple[NDArray[np.float64
     Parameters
     ----------
     t : float or array_like (m,)
+        The parameter value(s).
     lo, hi : float
         The curve's domain.
 
@@ -903,12 +906,14 @@ def body_angular_velocity(curve: Curve, t: ArrayLike, *, side: str = "central", 
     t : float or array_like (m,)
         The evaluation points need t ± h (or t ± 2h) inside the curve's domain.
     side : {"central", "left", "right"}
+        Which difference formula (above): central, or one-sided from the left or the right.
     h : float
         Step, > 0.
 
     Returns
     -------
     numpy.ndarray, shape (3,) or (m, 3)
+        ω at each t.
 
     Raises
     ------
@@ -943,6 +948,7 @@ class KnotContinuity:
     Attributes
     ----------
     knots : numpy.ndarray (k,)
+        The knots measured.
     tangent_jump : numpy.ndarray (k,)
         Angle (rad) between the left and right tangents; 0 for a C¹ joint.
     speed_ratio : numpy.ndarray (k,)
@@ -982,10 +988,12 @@ def knot_continuity(curve: Curve, knots: ArrayLike, *, h: float = 1e-4) -> KnotC
     knots : array_like (k,)
         Interior parameter values (30h away from the ends of the domain).
     h : float
+        The step of the one-sided differences, > 0.
 
     Returns
     -------
     KnotContinuity
+        The jumps at each knot.
 
     Examples
     --------

@@ -81,6 +81,7 @@ def segment_grid(n_keys: int, m: int = 32) -> Floats:
     Returns
     -------
     numpy.ndarray, shape (n_keys − 1, m + 1)
+        The parameter values t[i, k].
 
     Raises
     ------
@@ -159,10 +160,12 @@ def random_key_walks(count: int, n_keys: int, step: tuple[float, float], seed: i
     step : (float, float)
         ``0 < lo ≤ hi < π``, the range of the rotation angle between keys.
     seed : int
+        The seed of the random generator (the same walks for the same seed).
 
     Returns
     -------
     numpy.ndarray, shape (count, n_keys, 4)
+        The key sequences, unit quaternions, scalar first.
 
     Raises
     ------
@@ -322,6 +325,7 @@ def curve_measures(samples: ArrayLike) -> CurveMeasures:
     Returns
     -------
     CurveMeasures
+        The measures, one per sampled curve.
 
     Raises
     ------

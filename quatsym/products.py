@@ -103,6 +103,7 @@ def exp_product(
     Returns
     -------
     ExpProduct
+        q, ω and ω′ at each sample.
 
     Examples
     --------

@@ -54,7 +54,8 @@ def directed_distances(points: ArrayLike, samples: ArrayLike) -> Floats:
 
     Returns
     -------
-    numpy.ndarray (N,), radians
+    numpy.ndarray (N,)
+        The rotation angle d(pᵢ, B) of each point, in radians.
 
     Examples
     --------

@@ -227,6 +227,7 @@ def notebook_title(nb: Any) -> str | None:
     Returns
     -------
     str or None
+        The heading's text, without its ``#`` marks.
 
     Examples
     --------
@@ -1181,6 +1182,7 @@ def is_text_table(text: str) -> bool:
     Returns
     -------
     bool
+        True for a table.
 
     Examples
     --------
