@@ -99,6 +99,21 @@ def as_quaternions(q: ArrayLike, what: str = "q") -> Floats:
     Accepts array-likes and sympy Quaternions (or sequences of them) with
     numeric components; symbolic ones raise ``TypeError``.
 
+    Parameters
+    ----------
+    q : array_like or sympy.Quaternion
+        Quaternions (..., 4), scalar first, with numeric components, or sympy
+        Quaternions (or sequences of them).
+    what : str, optional
+        The argument's name, for messages.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        ``q`` as floats.
+
+    Examples
+    --------
     >>> as_quaternions([1, 0, 0, 0])
     array([1., 0., 0., 0.])
     >>> from sympy import Quaternion, Rational
@@ -137,6 +152,18 @@ def _lengths(a: Floats, keepdims: bool = False) -> Floats:
 def norm(q: ArrayLike) -> Floats:
     """|q| along the last axis.
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Quaternions, scalar first.
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        The lengths |q|.
+
+    Examples
+    --------
     >>> norm([[3, 4, 0, 0], [0, 0, 0, 2]])
     array([5., 2.])
     """
@@ -146,6 +173,20 @@ def norm(q: ArrayLike) -> Floats:
 def require_unit(q: ArrayLike, what: str = "q") -> Floats:
     """Return ``q`` as an array after checking ``abs(|q| − 1) ≤ UNIT_TOLERANCE``.
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Quaternions, scalar first.
+    what : str, optional
+        The argument's name, for the message.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        ``q`` as floats, unchanged.
+
+    Examples
+    --------
     >>> require_unit([0.6, 0.8, 0, 0])
     array([0.6, 0.8, 0. , 0. ])
     >>> require_unit([1, 1, 0, 0])
@@ -176,6 +217,18 @@ def _unit(q: ArrayLike, what: str, function: str) -> Floats:
 def normalize(q: ArrayLike) -> Floats:
     """q / |q|; raises ``ValueError`` for q = 0.
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Nonzero quaternions, scalar first.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        The unit quaternions q / |q|.
+
+    Examples
+    --------
     >>> normalize([0, 0, 3, 4])
     array([0. , 0. , 0.6, 0.8])
     """
@@ -189,6 +242,18 @@ def normalize(q: ArrayLike) -> Floats:
 def multiply(p: ArrayLike, q: ArrayLike) -> Floats:
     """Hamilton product p q, broadcasting over leading axes.
 
+    Parameters
+    ----------
+    p, q : array_like (..., 4)
+        Quaternions, scalar first; their leading axes broadcast.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        The product p q.
+
+    Examples
+    --------
     >>> multiply([0, 1, 0, 0], [0, 0, 1, 0])   # i j = k
     array([0., 0., 0., 1.])
     """
@@ -210,6 +275,18 @@ def multiply(p: ArrayLike, q: ArrayLike) -> Floats:
 def conjugate(q: ArrayLike) -> Floats:
     """q̄ = (w, −x, −y, −z).
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Quaternions, scalar first.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        The conjugates q̄.
+
+    Examples
+    --------
     >>> conjugate([1, 2, 3, 4])
     array([ 1., -2., -3., -4.])
     """
@@ -221,6 +298,18 @@ def conjugate(q: ArrayLike) -> Floats:
 def inverse(q: ArrayLike) -> Floats:
     """q⁻¹ = q̄ / |q|²; raises ``ValueError`` for q = 0.
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Nonzero quaternions, scalar first.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        The inverses q⁻¹.
+
+    Examples
+    --------
     >>> inverse([0, 2, 0, 0])
     array([ 0. , -0.5, -0. , -0. ])
     """
@@ -251,6 +340,16 @@ def exp(w: ArrayLike) -> Floats:
     (scalar first), or pure quaternions given as vectors ``(..., 3)`` (then
     ``e^{Re w} = 1`` and this is ``cos θ + sin θ v`` for ``w = θv``).
     ``exp(0) = 1`` exactly.
+
+    Parameters
+    ----------
+    w : array_like (..., 4) or (..., 3)
+        Quaternions (scalar first), or pure quaternions given as vectors.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        exp(w).
 
     Raises
     ------
@@ -295,6 +394,20 @@ def polar(theta: ArrayLike, v: ArrayLike) -> Floats:
     The float twin of :func:`quatsym.polar`: ``v`` must be unit (within
     ``UNIT_TOLERANCE``).
 
+    Parameters
+    ----------
+    theta : array_like (...)
+        The angles θ.
+    v : array_like (..., 3)
+        Unit vectors; broadcast against ``theta``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        cos θ + sin θ v.
+
+    Examples
+    --------
     >>> np.round(polar(np.pi / 3, [0, 0, 1]), 12)
     array([0.5      , 0.       , 0.       , 0.8660254])
     >>> polar([0.0, np.pi], [1, 0, 0]).round(12) + 0.0
@@ -324,6 +437,20 @@ def log(q: ArrayLike, *, axis: ArrayLike | None = None) -> Floats:
     logarithm is not unique: ``ValueError`` unless ``axis`` (a unit 3-vector)
     is given, then ``π·axis``.
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Unit quaternions, scalar first.
+    axis : array_like (3,), optional
+        A unit 3-vector, used only for q = −1: then log(−1) = π·axis.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+        The vectors θ v (pure quaternions).
+
+    Examples
+    --------
     >>> log([1, 0, 0, 0])
     array([0., 0., 0.])
     >>> log([0, 0, 1, 0])
@@ -361,6 +488,22 @@ def log(q: ArrayLike, *, axis: ArrayLike | None = None) -> Floats:
 def power(q: ArrayLike, t: ArrayLike, *, axis: ArrayLike | None = None) -> Floats:
     """qᵗ = exp(t log q), broadcasting q (..., 4) against real t (...).
 
+    Parameters
+    ----------
+    q : array_like (..., 4)
+        Unit quaternions, scalar first.
+    t : array_like (...)
+        Real exponents; broadcast against the leading axes of ``q``.
+    axis : array_like (3,), optional
+        As for :func:`log` (needed only for q = −1).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        qᵗ.
+
+    Examples
+    --------
     >>> power([0, 0, 0, 1], 0.5)
     array([0.70710678, 0.        , 0.        , 0.70710678])
     """
@@ -382,6 +525,22 @@ def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, axis: ArrayLike | None = 
     ``axis`` (a unit 3-vector) is given, then the product form p·exp(tπ·axis)
     is used, as in :func:`log`.
 
+    Parameters
+    ----------
+    p, q : array_like (..., 4)
+        Unit quaternions, scalar first.
+    t : array_like (...)
+        The parameter (t = 0 gives p, t = 1 gives q); all three broadcast.
+    axis : array_like (3,), optional
+        A unit 3-vector, used only where q = −p (as in :func:`log`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Slerp(p, q; t).
+
+    Examples
+    --------
     >>> slerp([1, 0, 0, 0], [0, 0, 1, 0], 0.5)
     array([0.70710678, 0.        , 0.70710678, 0.        ])
     >>> slerp([1, 0, 0, 0], [-1, 0, 0, 0], 0.5, axis=[0, 0, 1])
@@ -426,6 +585,20 @@ def slerp_weights(omega: ArrayLike, t: ArrayLike) -> tuple[Floats, Floats]:
     formula lives; callers that know ⟨p, q⟩ another way (e.g. the circular
     blend) use it directly.
 
+    Parameters
+    ----------
+    omega : array_like
+        Angles Ω = ∠(p, q) in [0, π).
+    t : array_like
+        The parameter; broadcast against ``omega``.
+
+    Returns
+    -------
+    (a, b) : tuple of numpy.ndarray
+        The weights of p and of q.
+
+    Examples
+    --------
     >>> a, b = slerp_weights(np.array([np.pi / 2, 0.0]), np.array([0.5, 0.25]))
     >>> a, b
     (array([0.70710678, 0.75      ]), array([0.70710678, 0.25      ]))
@@ -444,6 +617,20 @@ def slerp_weights(omega: ArrayLike, t: ArrayLike) -> tuple[Floats, Floats]:
 def slerp_weight(c: ArrayLike, omega: ArrayLike) -> Floats:
     """sin(cΩ)/sin Ω = c·sinc(cΩ)/sinc(Ω), with value c at Ω = 0 (no 0/0).
 
+    Parameters
+    ----------
+    c : array_like
+        The weight's parameter (t or 1 − t).
+    omega : array_like
+        Angles Ω in [0, π); broadcast against ``c``.
+
+    Returns
+    -------
+    numpy.ndarray
+        sin(cΩ)/sin Ω.
+
+    Examples
+    --------
     >>> round(float(slerp_weight(0.5, np.pi / 2)), 15)
     0.707106781186548
     >>> float(slerp_weight(0.3, 0.0))
@@ -457,6 +644,20 @@ def slerp_weight(c: ArrayLike, omega: ArrayLike) -> Floats:
 def slerp_shortest(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Floats:
     """Slerp from p to whichever of ±q is nearer (rotation-style shortest path).
 
+    Parameters
+    ----------
+    p, q : array_like (..., 4)
+        Unit quaternions, scalar first.
+    t : array_like (...)
+        The parameter; all three broadcast.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Slerp(p, ±q; t), the sign making ⟨p, ±q⟩ ≥ 0.
+
+    Examples
+    --------
     >>> slerp_shortest([1, 0, 0, 0], [-1, 0, 0, 0], 1.0)
     array([1., 0., 0., 0.])
     """
@@ -470,6 +671,20 @@ def slerp_shortest(p: ArrayLike, q: ArrayLike, t: ArrayLike) -> Floats:
 def random_unit_quaternions(n: int, seed: int = 0) -> Floats:
     """``n`` Haar-random unit quaternions (seeded), shape (n, 4).
 
+    Parameters
+    ----------
+    n : int
+        How many.
+    seed : int, optional
+        The seed of the random generator.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 4)
+        Unit quaternions, scalar first.
+
+    Examples
+    --------
     >>> random_unit_quaternions(2, seed=1).shape
     (2, 4)
     """

@@ -71,7 +71,7 @@ WITNESS_MARGIN = 0.1
 
 
 class Sampler:
-    """Draws ``n`` points of some set as an array of shape ``(n, dim)``; :meth:`Sampler.special` lists others."""
+    """Draws ``n`` random points of a set, shape ``(n, dim)``; :meth:`Sampler.special` lists its fixed points."""
 
     dim: int = 1
     description: str = ""
