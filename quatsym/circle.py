@@ -593,21 +593,27 @@ class Circle:
 
 
 def circle_through(q0: QuaternionLike, q1: QuaternionLike, q2: QuaternionLike) -> Circle:
-    """The circle C(t) = C + cos t u + sin t v through q₀ (t=0), q₁ (t=β), q₂ (t=θ).
+    r"""The circle C(t) = C + cos t u + sin t v through q₀ (t=0), q₁ (t=β), q₂ (t=θ).
+
+    .. math::
+
+        C(t) = C + \cos t\, u + \sin t\, v, \qquad
+        C(0) = q_0, \quad C(\beta) = q_1, \quad C(\theta) = q_2, \qquad 0 < \beta < \theta < 2\pi
 
     The center is the homework's bisector construction (module docstring),
     the orientation the corrected case rule (:class:`CircleCase`).
 
     Parameters
     ----------
-    q0, q1, q2 : distinct unit quaternions (sympy Quaternions, 4-sequences or
+    q0, q1, q2 : Quaternion, sequence or numpy.ndarray
+        Distinct unit quaternions (sympy Quaternions, 4-sequences or
         numpy arrays of shape (4,)).  All exact → exact sympy result; any
         float → float result.
 
     Returns
     -------
     Circle
-        with ``0 < beta < theta < 2π``.
+        The circle, with :math:`0 < \beta < \theta < 2\pi`.
 
     Raises
     ------

@@ -61,10 +61,16 @@ def _vector_norm(x: sympy.Expr, y: sympy.Expr, z: sympy.Expr) -> sympy.Expr:
 
 
 def exp(w: QuaternionLike) -> Quaternion:
-    """exp(w) = e^{Re w} (cos|Im w| + sin|Im w| · Im w / |Im w|).
+    r"""exp(w) = e^{Re w} (cos|Im w| + sin|Im w| · Im w / |Im w|).
 
-    For a pure quaternion ``w = θv`` with ``|v| = 1`` this is the homework's
-    ``cos θ + sin θ v``.  ``w`` may be a Quaternion or a 3-vector (taken as
+    .. math::
+
+        \exp w = e^{\operatorname{Re} w} \Bigl(\cos\lvert\operatorname{Im} w\rvert
+        + \sin\lvert\operatorname{Im} w\rvert \,
+        \frac{\operatorname{Im} w}{\lvert\operatorname{Im} w\rvert}\Bigr)
+
+    For a pure quaternion :math:`w = \theta v` with :math:`\lvert v\rvert = 1` this is the
+    homework's :math:`\cos\theta + \sin\theta\, v`.  ``w`` may be a Quaternion or a 3-vector (taken as
     pure).  ``exp(0)`` is exactly 1.
 
     Raises
@@ -136,7 +142,13 @@ def _axis_log(axis: VectorLike) -> Quaternion:
 
 
 def log(q: QuaternionLike, *, axis: VectorLike | None = None) -> Quaternion:
-    """log q = θ v with θ = atan2(|Im q|, Re q) ∈ [0, π] and v = Im q / |Im q|.
+    r"""log q = θ v with θ = atan2(|Im q|, Re q) ∈ [0, π] and v = Im q / |Im q|.
+
+    .. math::
+
+        \log q = \theta v, \qquad
+        \theta = \operatorname{atan2}(\lvert\operatorname{Im} q\rvert, \operatorname{Re} q) \in [0, \pi],
+        \qquad v = \frac{\operatorname{Im} q}{\lvert\operatorname{Im} q\rvert}
 
     Parameters
     ----------
@@ -193,7 +205,13 @@ def log(q: QuaternionLike, *, axis: VectorLike | None = None) -> Quaternion:
 
 
 def power(q: QuaternionLike, t: Scalar, *, axis: VectorLike | None = None) -> Quaternion:
-    """qᵗ = exp(t · log q) = cos tθ + sin tθ · Im q/|Im q|, θ = atan2(|Im q|, Re q).
+    r"""qᵗ = exp(t · log q) = cos tθ + sin tθ · Im q/|Im q|, θ = atan2(|Im q|, Re q).
+
+    .. math::
+
+        q^t = \exp(t \log q) = \cos t\theta + \sin t\theta \,
+        \frac{\operatorname{Im} q}{\lvert\operatorname{Im} q\rvert}, \qquad
+        \theta = \operatorname{atan2}(\lvert\operatorname{Im} q\rvert, \operatorname{Re} q)
 
     Works for numeric, fractional and symbolic t (sympy's ``q**t`` only takes
     integers).  ``1ᵗ = 1``; ``(−1)ᵗ`` needs ``axis`` (see :func:`log`) unless

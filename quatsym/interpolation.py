@@ -93,11 +93,16 @@ __all__ = [
 
 
 def slerp(p: QuaternionLike, q: QuaternionLike, t: Scalar, *, axis: VectorLike | None = None) -> Quaternion:
-    """Slerp(p, q; t) = p (p⁻¹ q)ᵗ, the great-circle arc from p (t = 0) to q (t = 1).
+    r"""Slerp(p, q; t) = p (p⁻¹ q)ᵗ, the great-circle arc from p (t = 0) to q (t = 1).
 
-    ``p`` and ``q`` are unit quaternions (numeric input is checked).  For
-    ``q = −p`` the arc is not unique; pass ``axis`` (a unit 3-vector, used as
-    in :func:`quatsym.log` for ``p⁻¹q = −1``) to choose one.
+    .. math::
+
+        \operatorname{Slerp}(p, q; t) = p\,(p^{-1} q)^t, \qquad
+        \operatorname{Slerp}(p, q; 0) = p, \quad \operatorname{Slerp}(p, q; 1) = q.
+
+    :math:`p` and :math:`q` are unit quaternions (numeric input is checked).  For
+    :math:`q = -p` the arc is not unique; pass ``axis`` (a unit 3-vector, used as
+    in :func:`quatsym.log` for :math:`p^{-1}q = -1`) to choose one.
 
     Exact and symbolic input only: float input or an array of ``t`` raises
     ``TypeError`` (use :func:`quatsym.numeric.slerp`).
@@ -571,7 +576,14 @@ def _zeros(x: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 class SlerpChain(_KeyCurve):
-    """q(t) = Slerp(qᵢ, qᵢ₊₁; t − i) for i ≤ t ≤ i + 1: piecewise slerp through the keys.
+    r"""q(t) = Slerp(qᵢ, qᵢ₊₁; t − i) for i ≤ t ≤ i + 1: piecewise slerp through the keys.
+
+    .. math::
+
+        q(t) = \operatorname{Slerp}(q_i, q_{i+1}; t - i), \qquad i \le t \le i + 1
+
+    (for the default key times :math:`t_i = i`; with ``times=`` the local
+    parameter is :math:`(t - t_i)/(t_{i+1} - t_i)`).
 
     Each piece is a great-circle arc travelled at constant speed; the curve is
     continuous but its tangent jumps at the keys (C⁰).  Computed with
@@ -638,13 +650,21 @@ class SlerpChain(_KeyCurve):
 
 
 class Squad(_KeyCurve):
-    """Squad(qᵢ, qᵢ₊₁, sᵢ, sᵢ₊₁; h) = Slerp(Slerp(qᵢ, qᵢ₊₁; h), Slerp(sᵢ, sᵢ₊₁; h); 2h(1 − h)).
+    r"""Squad(qᵢ, qᵢ₊₁, sᵢ, sᵢ₊₁; h) = Slerp(Slerp(qᵢ, qᵢ₊₁; h), Slerp(sᵢ, sᵢ₊₁; h); 2h(1 − h)).
 
-    Shoemake's spherical quadrangle interpolation, h = t − i on segment i,
+    .. math::
+
+        \operatorname{Squad}(q_i, q_{i+1}, s_i, s_{i+1}; h) =
+        \operatorname{Slerp}\bigl(\operatorname{Slerp}(q_i, q_{i+1}; h),
+        \operatorname{Slerp}(s_i, s_{i+1}; h); 2h(1 - h)\bigr)
+
+    Shoemake's spherical quadrangle interpolation, :math:`h = t - i` on segment :math:`i`,
     with inner control points
 
-        sᵢ = qᵢ exp(−(log(qᵢ⁻¹qᵢ₊₁) + log(qᵢ⁻¹qᵢ₋₁)) / 4)   (0 < i < n − 1),
-        s₀ = q₀,  sₙ₋₁ = qₙ₋₁,
+    .. math::
+
+        s_i = q_i \exp\Bigl(-\frac{\log(q_i^{-1} q_{i+1}) + \log(q_i^{-1} q_{i-1})}{4}\Bigr)
+        \quad (0 < i < n - 1), \qquad s_0 = q_0, \quad s_{n-1} = q_{n-1},
 
     chosen so that the tangent is continuous at the keys (C¹).  With two keys
     Squad is Slerp.  Squad is from K. Shoemake, "Quaternion calculus and fast
@@ -733,19 +753,25 @@ class Squad(_KeyCurve):
 
 
 class BezierS3(_KeyCurve):
-    """Cubic Bézier on S³ through the keys: de Casteljau with slerp on qᵢ, aᵢ, bᵢ₊₁, qᵢ₊₁.
+    r"""Cubic Bézier on S³ through the keys: de Casteljau with slerp on qᵢ, aᵢ, bᵢ₊₁, qᵢ₊₁.
 
-    On segment i (h = t − i), with P₀ … P₃ = qᵢ, aᵢ, bᵢ₊₁, qᵢ₊₁, three rounds
-    of ``Pⱼ ← Slerp(Pⱼ, Pⱼ₊₁; h)`` leave the curve point (K. Shoemake,
-    "Animating rotation with quaternion curves", SIGGRAPH 1985).
+    On segment :math:`i` (:math:`h = t - i`), with :math:`P_0, \dots, P_3 = q_i, a_i, b_{i+1}, q_{i+1}`,
+    three rounds of :math:`P_j \leftarrow \operatorname{Slerp}(P_j, P_{j+1}; h)` leave the curve
+    point (K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985).
     The control points follow Shoemake's construction with
-    Double(p, q) = 2⟨p, q⟩q − p and Bisect(p, q) = (p + q)/|p + q|:
+    :math:`\operatorname{Double}(p, q) = 2\langle p, q\rangle q - p` and
+    :math:`\operatorname{Bisect}(p, q) = (p + q)/\lvert p + q\rvert`:
 
-        āᵢ = Bisect(Double(qᵢ₋₁, qᵢ), qᵢ₊₁),   aᵢ = Slerp(qᵢ, āᵢ; 1/3),
-        bᵢ = Double(aᵢ, qᵢ)   (aᵢ reflected through qᵢ),
+    .. math::
 
-    āᵢ fixing the tangent direction and the factor 1/3 its length: in R⁴ this
-    gives the Bézier tangent 3(aᵢ − qᵢ) = (qᵢ₊₁ − qᵢ₋₁)/2 of Catmull–Rom.  At
+        \bar a_i = \operatorname{Bisect}(\operatorname{Double}(q_{i-1}, q_i), q_{i+1}), \qquad
+        a_i = \operatorname{Slerp}(q_i, \bar a_i; 1/3), \qquad
+        b_i = \operatorname{Double}(a_i, q_i)
+
+    (:math:`b_i` is :math:`a_i` reflected through :math:`q_i`),
+    :math:`\bar a_i` fixing the tangent direction and the factor 1/3 its length: in
+    :math:`\mathbb{R}^4` this gives the Bézier tangent
+    :math:`3(a_i - q_i) = (q_{i+1} - q_{i-1})/2` of Catmull–Rom.  At
     the ends (reflecting the missing neighbour): a₀ = Slerp(q₀, q₁; 1/3),
     bₙ₋₁ = Slerp(qₙ₋₁, qₙ₋₂; 1/3).  Since bᵢ, qᵢ, aᵢ lie on one great circle
     with qᵢ in the middle, the curve is C¹ at the keys.  With two keys it is

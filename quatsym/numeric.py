@@ -514,12 +514,19 @@ def power(q: ArrayLike, t: ArrayLike, *, axis: ArrayLike | None = None) -> Float
 
 
 def slerp(p: ArrayLike, q: ArrayLike, t: ArrayLike, *, axis: ArrayLike | None = None) -> Floats:
-    """Slerp(p, q; t) = p (p⁻¹ q)ᵗ, broadcasting; no flip to the shorter arc.
+    r"""Slerp(p, q; t) = p (p⁻¹ q)ᵗ, broadcasting; no flip to the shorter arc.
 
-    For unit p, q at angle Ω = ∠(p, q) ∈ [0, π) this is the sine form
-    ``(sin((1−t)Ω) p + sin(tΩ) q) / sin Ω``, evaluated as
-    ``(1−t)·sinc((1−t)Ω)/sinc(Ω) p + t·sinc(tΩ)/sinc(Ω) q`` so that p = q
-    (Ω = 0) needs no special case; Ω = 2·atan2(|p − q|, |p + q|) is accurate
+    For unit :math:`p, q` at angle :math:`\Omega = \angle(p, q) \in [0, \pi)` this is the sine form
+
+    .. math::
+
+        \operatorname{Slerp}(p, q; t) = \frac{\sin((1 - t)\Omega)\, p + \sin(t\Omega)\, q}{\sin\Omega}
+        = (1 - t)\frac{\operatorname{sinc}((1 - t)\Omega)}{\operatorname{sinc}\Omega}\, p
+        + t\,\frac{\operatorname{sinc}(t\Omega)}{\operatorname{sinc}\Omega}\, q,
+
+    evaluated in the second form so that :math:`p = q`
+    (:math:`\Omega = 0`) needs no special case;
+    :math:`\Omega = 2\operatorname{atan2}(\lvert p - q\rvert, \lvert p + q\rvert)` is accurate
     at both ends.  For q = −p (Ω = π; in floats |p + q| ≤
     :data:`ANTIPODAL_TOLERANCE`) the arc is not unique: ``ValueError`` unless
     ``axis`` (a unit 3-vector) is given, then the product form p·exp(tπ·axis)
