@@ -449,7 +449,19 @@ def _omega(q: Floats, dq: Floats, body: bool) -> Floats:
 
 
 class CircularBlend:
-    """B(t) on [t₀, tₙ₋₁]: Bᵢ(s) = Slerp(Lᵢ(s), Rᵢ(s); s) on segment i, s = (t − tᵢ)/(tᵢ₊₁ − tᵢ).
+    r"""B(t) on [t₀, tₙ₋₁]: Bᵢ(s) = Slerp(Lᵢ(s), Rᵢ(s); s) on segment i, s = (t − tᵢ)/(tᵢ₊₁ − tᵢ).
+
+    .. math::
+
+        B_i(s) = \operatorname{Slerp}\bigl(L_i(s), R_i(s); s\bigr), \qquad
+        s = \frac{t - t_i}{t_{i+1} - t_i}, \qquad
+        L_i(s) = c_{i-1}\bigl((1 - s)\beta_{i-1} + s\,\theta_{i-1}\bigr), \quad
+        R_i(s) = c_i(s\,\beta_i),
+
+    with :math:`c_j` the circle through keys :math:`j, j+1, j+2`, passing them at
+    :math:`0, \beta_j, \theta_j` (module docstring, and the end rules there); these
+    are the arcs of ``parametrization="linear"``, which ``"c1"`` reparametrizes
+    (:func:`c1_parametrization`).
 
     Every input class is decided at construction (never at evaluation; a
     constructed curve evaluates every t of its domain without raising):

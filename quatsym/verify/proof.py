@@ -327,7 +327,18 @@ _POINTS: dict = {}
 
 def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, claim: str | None = None,
                _stated: Sequence[Any] = (), _sides: tuple = ()) -> Proof:
-    """Prove ``expr ≡ 0`` (every component) under the assumptions ``given``.
+    r"""Prove ``expr ≡ 0`` (every component) under the assumptions ``given``.
+
+    PROVEN means: after rewrites licensed by the assumptions, each component is
+    :math:`N/D` with a numerator that the kernel checks to be a combination
+
+    .. math::
+
+        N = \sum_j c_j\, g_j, \qquad
+        g_j \in \{\text{constraint polynomials}\} \cup \{\sin^2 X + \cos^2 X - 1\},
+
+    so :math:`\mathrm{expr} = 0` wherever the assumptions hold and every cleared
+    denominator :math:`D \neq 0` (the verdict's ``holds where D ≠ 0`` lines).
 
     Parameters
     ----------

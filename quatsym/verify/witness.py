@@ -1,4 +1,4 @@
-"""Numeric witnesses: an identity evaluated at seeded random points and special points; corroboration only.
+r"""Numeric witnesses: an identity evaluated at seeded random points and special points; corroboration only.
 
 :func:`witness` evaluates ``expr`` (a sympy expression, lambdified with numpy,
 or a vectorized Python callable) at ``n`` seeded random points of the named
@@ -6,7 +6,10 @@ samplers **and** at each sampler's special points (interval ends and middle,
 0; the units ±1, ±i, ±j, ±k of S³; the axes of S²), and compares every error
 with a tolerance relative to the size of the terms it came from:
 
-    |value| ≤ rtol · scale + atol        at every sample,
+.. math::
+
+    \lvert \mathrm{value}\rvert \le \mathrm{rtol} \cdot \mathrm{scale} + \mathrm{atol}
+    \quad \text{at every sample,}
 
 where ``scale`` is Σ|terms| — the expression with every sum replaced by the sum
 of the absolute values of its terms, evaluated at the sample — so cancellation
@@ -318,7 +321,18 @@ def witness(
     scale: Callable[..., object] | None = None,
     claim: str | None = None,
 ) -> Witness:
-    """Check ``expr ≈ 0`` at ``n`` seeded random points and the samplers' special points.
+    r"""Check ``expr ≈ 0`` at ``n`` seeded random points and the samplers' special points.
+
+    Every sample must satisfy
+
+    .. math::
+
+        \lvert \mathrm{value}\rvert \le \mathrm{rtol} \cdot \mathrm{scale} + \mathrm{atol}, \qquad
+        \mathrm{scale} = \min\Bigl(\sum \lvert\mathrm{terms}\rvert,\;
+        10^{11} \max(1, \lvert\mathrm{value}\rvert)\Bigr)
+
+    with ``atol`` = ``tolerance``, for a sympy ``expr`` (a callable's scale is 1, or
+    ``scale=``); the module docstring explains the scale.
 
     Parameters
     ----------
