@@ -155,8 +155,16 @@ def _polyval(coef: Floats, s: Floats, order: int) -> Floats:
 
 
 class CumulativeBSpline:
-    """q(t) = p_{i−1} exp(ωᵢ B̃ᵢ) exp(ωᵢ₊₁ B̃ᵢ₊₁) exp(ωᵢ₊₂ B̃ᵢ₊₂) on [tᵢ, tᵢ₊₁]: Kim–Kim–Shin, interpolating.
+    r"""q(t) = p_{i−1} exp(ωᵢ B̃ᵢ) exp(ωᵢ₊₁ B̃ᵢ₊₁) exp(ωᵢ₊₂ B̃ᵢ₊₂) on [tᵢ, tᵢ₊₁]: Kim–Kim–Shin, interpolating.
 
+    .. math::
+
+        q(t) = p_{i-1} \exp\bigl(\omega_i \tilde B_i(t)\bigr)
+        \exp\bigl(\omega_{i+1} \tilde B_{i+1}(t)\bigr) \exp\bigl(\omega_{i+2} \tilde B_{i+2}(t)\bigr),
+        \qquad t \in [t_i, t_{i+1}],
+
+    with :math:`\omega_j = \log(p_{j-1}^{-1} p_j)` and the cumulative basis
+    :math:`\tilde B_j = \sum_{l \ge j} B_l`.
     The module docstring states the variant: cubic B-spline basis on the key
     times, natural-type ends, control points solved so that q(tₖ) = kₖ.
     The curve is C² (angular velocity and acceleration continuous).
