@@ -76,7 +76,16 @@ def test_every_notebook_page_typesets_its_math_and_shows_its_figures_offline(rea
     assert typesetting_problems(dom, page_math(html)) == []  # sidebars' titles included
 
 
-@pytest.mark.parametrize("name", ["index.html", "api/index.html", "api/quatsym.algebra.html", "glossary.html"])
+# API pages: quatsym.algebra (no docstring formulas: only the sidebar's) and every page whose
+# docstrings typeset formulas (``.. math::``, ``:math:``): MathJax must render each, no error.
+TYPESET_API_PAGES = [
+    f"api/quatsym.{m}.html"
+    for m in ("algebra", "interpolation", "exponential", "circle", "blend", "bspline", "numeric", "verify.proof",
+              "verify.witness")
+]
+
+
+@pytest.mark.parametrize("name", ["index.html", "api/index.html", *TYPESET_API_PAGES, "glossary.html"])
 def test_index_and_api_pages_typeset_and_load_nothing_remote(real_book, real_dom, name):
     html = (real_book[0].parent / name).read_text(encoding="utf-8")
     dom, remote = real_dom(name)
