@@ -714,6 +714,22 @@ def slerp_derivative(
     guarantees it).  The value is normalized; the derivative is the one of the
     exact formula.
 
+    Parameters
+    ----------
+    p, q : numpy.ndarray, shape (m, 4)
+        The end points p(x), q(x), unit, not antipodal.
+    dp, dq : numpy.ndarray, shape (m, 4)
+        Their derivatives p′(x), q′(x).
+    c, dc : array_like (m,)
+        The parameter c(x) and its derivative c′(x).
+
+    Returns
+    -------
+    (value, derivative) : tuple of numpy.ndarray, shape (m, 4)
+        Slerp(p, q; c) and its derivative in x.
+
+    Examples
+    --------
     >>> p, q, z = np.array([[1., 0, 0, 0]]), np.array([[0., 1, 0, 0]]), np.zeros((1, 4))
     >>> value, d = slerp_derivative(p, z, q, z, np.array([0.5]), np.array([1.0]))
     >>> bool(np.allclose(d, [[-np.pi / 4 * 2 ** 0.5, np.pi / 4 * 2 ** 0.5, 0, 0]]))
