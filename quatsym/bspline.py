@@ -155,8 +155,16 @@ def _polyval(coef: Floats, s: Floats, order: int) -> Floats:
 
 
 class CumulativeBSpline:
-    """q(t) = p_{i−1} exp(ωᵢ B̃ᵢ) exp(ωᵢ₊₁ B̃ᵢ₊₁) exp(ωᵢ₊₂ B̃ᵢ₊₂) on [tᵢ, tᵢ₊₁]: Kim–Kim–Shin, interpolating.
+    r"""q(t) = p_{i−1} exp(ωᵢ B̃ᵢ) exp(ωᵢ₊₁ B̃ᵢ₊₁) exp(ωᵢ₊₂ B̃ᵢ₊₂) on [tᵢ, tᵢ₊₁]: Kim–Kim–Shin, interpolating.
 
+    .. math::
+
+        q(t) = p_{i-1} \exp\bigl(\omega_i \tilde B_i(t)\bigr)
+        \exp\bigl(\omega_{i+1} \tilde B_{i+1}(t)\bigr) \exp\bigl(\omega_{i+2} \tilde B_{i+2}(t)\bigr),
+        \qquad t \in [t_i, t_{i+1}],
+
+    with :math:`\omega_j = \log(p_{j-1}^{-1} p_j)` and the cumulative basis
+    :math:`\tilde B_j = \sum_{l \ge j} B_l`.
     The module docstring states the variant: cubic B-spline basis on the key
     times, natural-type ends, control points solved so that q(tₖ) = kₖ.
     The curve is C² (angular velocity and acceleration continuous).
@@ -174,7 +182,8 @@ class CumulativeBSpline:
 
     Attributes
     ----------
-    keys, times : the (possibly flipped) keys and their times.
+    keys, times : numpy.ndarray
+        The (possibly flipped) keys (n, 4) and their times (n,).
     control_points : (n + 2, 4)
         p₋₁ … pₙ (the phantom ends included).
     iterations : int

@@ -44,7 +44,7 @@ The homework sets ``v = w₂`` in the last case; that puts q₂ at ``t = α₂``
 before q₁, and ``C(2π − α₂)`` is then the mirror image of q₂, not q₂ — the
 correct choice is ``v = −w₂`` (the table above; tested).
 
-One implementation of this logic (:func:`_construct`) serves both paths; only
+One implementation of this logic (``_construct``) serves both paths; only
 the arithmetic *backend* differs:
 
 * **exact** (rational / algebraic numbers, integer numpy arrays, sympy
@@ -595,21 +595,27 @@ class Circle:
 
 
 def circle_through(q0: QuaternionLike, q1: QuaternionLike, q2: QuaternionLike) -> Circle:
-    """The circle C(t) = C + cos t u + sin t v through q₀ (t=0), q₁ (t=β), q₂ (t=θ).
+    r"""The circle C(t) = C + cos t u + sin t v through q₀ (t=0), q₁ (t=β), q₂ (t=θ).
+
+    .. math::
+
+        C(t) = C + \cos t\, u + \sin t\, v, \qquad
+        C(0) = q_0, \quad C(\beta) = q_1, \quad C(\theta) = q_2, \qquad 0 < \beta < \theta < 2\pi
 
     The center is the homework's bisector construction (module docstring),
     the orientation the corrected case rule (:class:`CircleCase`).
 
     Parameters
     ----------
-    q0, q1, q2 : distinct unit quaternions (sympy Quaternions, 4-sequences or
+    q0, q1, q2 : Quaternion, sequence or numpy.ndarray
+        Distinct unit quaternions (sympy Quaternions, 4-sequences or
         numpy arrays of shape (4,)).  All exact → exact sympy result; any
         float → float result.
 
     Returns
     -------
     Circle
-        with ``0 < beta < theta < 2π``.
+        The circle, with :math:`0 < \beta < \theta < 2\pi`.
 
     Raises
     ------
@@ -682,7 +688,8 @@ def bisector_center(
 
     Parameters
     ----------
-    q0, q1, q2 : quaternions (sympy Quaternions, 4-sequences or arrays (4,)).
+    q0, q1, q2 : Quaternion, sequence or numpy.ndarray
+        The three points (sympy Quaternions, 4-sequences or arrays (4,)).
     check : bool, default True
         ``True``: the points are validated as in :func:`circle_through`
         (unit, finite, distinct, numeric; float: not degenerate).
@@ -696,7 +703,9 @@ def bisector_center(
 
     Returns
     -------
-    sympy Quaternion (non-float input) or numpy array (4,) (float input).
+    Quaternion or numpy.ndarray
+        The center: a sympy Quaternion for non-float input, a numpy array (4,)
+        for float input.
 
     Raises
     ------

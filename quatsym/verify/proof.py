@@ -69,13 +69,21 @@ class Proof:
     side conditions ``D ≠ 0``; :attr:`reason` says why a claim was not proven.
     """
 
+    #: The claim's label, as printed on the verdict's first line.
     claim: str
+    #: The assumptions it was proven under (:class:`~quatsym.verify.assumptions.Constraint` objects).
     given: tuple
+    #: The residual of each component of ``lhs − rhs`` (all 0 when PROVEN).
     residuals: list
+    #: The claim's shape: ``()`` for a scalar, ``("quaternion",)``, ``("matrix", rows, columns)`` …
     shape: tuple = ()
+    #: The certificate the kernel accepted (None unless PROVEN).
     certificate: Certificate | None = None
+    #: The side conditions ``D ≠ 0`` the proof needs (the denominators it divided by).
     conditions: tuple = ()
+    #: The declared symbol assumptions the kernel could use, as text (``r > 0``, ``n even`` …).
     declared: tuple = ()
+    #: Why the claim was not proven (None when it was).
     reason: str | None = None
     _accepted: object = field(default=None, repr=False, compare=False)
     _claimed: tuple = field(default=(), repr=False, compare=False)
@@ -319,7 +327,18 @@ _POINTS: dict = {}
 
 def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, claim: str | None = None,
                _stated: Sequence[Any] = (), _sides: tuple = ()) -> Proof:
-    """Prove ``expr ≡ 0`` (every component) under the assumptions ``given``.
+    r"""Prove ``expr ≡ 0`` (every component) under the assumptions ``given``.
+
+    PROVEN means: after rewrites licensed by the assumptions, each component is
+    :math:`N/D` with a numerator that the kernel checks to be a combination
+
+    .. math::
+
+        N = \sum_j c_j\, g_j, \qquad
+        g_j \in \{\text{constraint polynomials}\} \cup \{\sin^2 X + \cos^2 X - 1\},
+
+    so :math:`\mathrm{expr} = 0` wherever the assumptions hold and every cleared
+    denominator :math:`D \neq 0` (the verdict's ``holds where D ≠ 0`` lines).
 
     Parameters
     ----------
