@@ -42,7 +42,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 EXTRAS = ".[notebooks,test,reference,docs]"
-#: Test files run only by the main (3.11) suite: the book and its pages in headless Chromium.
+#: Test files run only by the main (3.11) suite: the book, its pages in headless Chromium, the animation, the Coq check.
 ONLY_ON_MAIN_PYTHON = ("tests/test_book.py", "tests/test_book_pages.py", "tests/test_animation.py", "tests/test_coq.py")
 
 

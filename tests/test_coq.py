@@ -74,9 +74,11 @@ def test_every_proven_claim_of_the_notebook_checks_in_coq(path, tmp_path, monkey
     finally:
         _cleanup(client)
     files = sorted(out.glob("*.v")) if out.exists() else []
-    printed = sum(len(re.findall(r"^PROVEN: ", o.get("text", "") + "".join(o.get("data", {}).get("text/plain", "")),
-                                 re.M)) for c in run.cells if c.cell_type == "code" for o in c.get("outputs", []))
-    assert len(files) >= min(printed, 1), f"{path.name} printed PROVEN {printed} time(s) but wrote no certificate"
+    texts = [o.get("text", "") + "".join(o.get("data", {}).get("text/plain", ""))
+             for c in run.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    # each distinct printed PROVEN verdict (its label and claim) exported a file of its own (a file names its claim)
+    proven = {m.group(0) for text in texts for m in re.finditer(r"^PROVEN: .*\n  claim: .*$", text, re.M)}
+    assert len(files) >= len(proven), f"{path.name} printed {len(proven)} PROVEN verdicts but wrote {len(files)} files"
     if not files:
         pytest.skip(f"{path.name} proves nothing")
     ok, log = coq_compiles(bundle([f.read_text(encoding="utf-8") for f in files]), tmp_path, "notebook")

@@ -293,8 +293,10 @@ class TestNumbersAndForms:
         assert s(x) is None and s(sp.acos(sp.Rational(1, 3)) - 1) == 1
         # atan2 on a ball around 0 is no enclosure of π: undecided (mpmath's iv gave [π, π])
         assert s(sp.atan2(0, sp.log(4) - 2 * sp.log(2), evaluate=False) - sp.pi) is None
-        assert s(sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False)) == 0 or \
-            s(sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False) - sp.pi) == -1
+        # atan2(0, 355/113 − π) is 0 (355/113 > π), but the kernel has no rule for it: undecided, never a wrong
+        # sign; the difference to π is decided (its enclosure lies in [0, π], strictly below π + 0)
+        assert s(sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False)) is None
+        assert s(sp.atan2(0, sp.Rational(355, 113) - sp.pi, evaluate=False) - sp.pi) == -1
 
     def test_sympy_evaluation_is_not_trusted(self):
         u = sp.Symbol("u", real=True)

@@ -50,4 +50,5 @@ def test_gallery_table_reports_refusals_and_the_circle_case():
 
 def test_evaluation_cost_measures_every_method():
     cost = evaluation_cost({k: METHODS[k] for k in ("slerp", "bspline")}, samples=2000)
-    assert set(cost) == {"slerp", "bspline"} and all(v > 0 for v in cost.values())
+    assert set(cost) == {"slerp", "bspline"}
+    assert all(isinstance(v, float) and np.isfinite(v) and v > 0 for v in cost.values())

@@ -37,8 +37,12 @@ class TestTolerance:
         # 10²⁰·(sin² + cos² − 1) + 5 is identically 5: Σ|terms| ≈ 2·10²⁰ would allow 2·10⁸
         w = qs.witness(10**20 * (sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1) + 5, {t: qs.Uniform(-3, 3)})
         assert not w.holds and repr(w).startswith("FAILED")
-        w = qs.witness(sp.Integer(10) ** 15 * (t + 1) - 10**15 * t - 10**15 + sp.Rational(1, 2), {t: qs.Uniform(0, 1)})
-        assert not w.holds  # identically 1/2 (sympy keeps it as 1/2)
+        # the same with the huge terms kept apart (evaluate=False): identically 1/2, so it must fail too
+        big = sp.Integer(10) ** 15
+        kept = sp.Add(big * (t + 1), -big * t, -big, sp.Rational(1, 2), evaluate=False)
+        assert len(kept.args) == 4
+        w = qs.witness(kept, {t: qs.Uniform(0, 1)})
+        assert not w.holds
 
     def test_a_callable_must_return_one_value_per_sample(self):
         with pytest.raises(TypeError, match="one value per sample"):

@@ -660,8 +660,15 @@ _VERDICTS = """\
 : an identity holds under its stated assumptions; the proof's {term}`certificate` was accepted by the
   kernel, and the verdict prints every {term}`side condition` it needs.
 
+{term}`REFUTED`
+: a counterexample: an exact point where the assumptions hold and the two sides differ, checked by the
+  kernel with rigorous intervals and printed with both values.
+
+{term}`TRIVIAL`
+: sympy built the claim as 0 = 0 before any check, so nothing was checked; not counted as proven.
+
 {term}`NOT PROVEN`
-: the search found no certificate (with the reason); not a disproof.
+: undecided: no certificate and no counterexample (with the reason); not a disproof.
 
 {term}`WITNESSED` / FAILED
 : a floating-point check at seeded random and special points held within its tolerance, or did not.
@@ -671,7 +678,8 @@ _VERDICTS = """\
 : a function rejected bad input with the expected error, as documented.
 
 A page is *verified in this run* when its notebook executed, every output is the one stored in the
-repository, and no claim is NOT PROVEN and no witness FAILED. The {doc}`glossary` has the other terms."""
+repository, no claim is NOT PROVEN or REFUTED, no witness FAILED and no bound NOT below its limit.
+The {doc}`glossary` has the other terms."""
 
 _LOCAL = """\
 ## Running it locally

@@ -466,7 +466,7 @@ class NotebookReport:
     cell to ``code cell k of n`` and ``first_lines`` to its first source
     line; ``never_executed`` lists the code cells stored without ever having
     been run.  ``failing`` maps the index of each cell that printed a failing
-    verdict to their names (``NOT PROVEN``, ``FAILED``, ``NOT below``);
+    verdict to their names (``NOT PROVEN``, ``REFUTED``, ``FAILED``, ``NOT below``);
     ``shown_failures`` counts those printed on purpose by cells tagged
     :data:`SHOWS_FAILURE`, and ``unearned_tags`` lists the tagged cells that
     printed none.
@@ -498,7 +498,7 @@ class NotebookReport:
 
     @property
     def ok(self) -> bool:
-        """The notebook passed: executed, every output as stored, no claim NOT PROVEN, no witness FAILED."""
+        """The notebook passed: executed, every output as stored, no failing verdict outside ``shows-failure`` cells."""
         return (
             self.error is None
             and not self.mismatched

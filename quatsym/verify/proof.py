@@ -462,7 +462,7 @@ def prove_zero(expr: Any, given: Iterable[Constraint | AngleRange] = (), *, clai
     return proof
 
 
-#: Set to a directory: every PROVEN verdict writes its Coq file there (tests/test_proof.py compiles them).
+#: Set to a directory: every PROVEN verdict writes its Coq file there (tests/test_coq.py compiles them).
 COQ_DIR_VARIABLE = "QUATSYM_COQ_DIR"
 
 
