@@ -46,8 +46,9 @@ NOTEBOOKS_EXTRA = "pip install 'quatsym[notebooks]'"
 #: The modules of each extra that the commands import: executing notebooks, building the book.
 _EXTRA_MODULES = {
     "notebooks": ("nbformat", "nbclient", "ipykernel"),
+    # the importable names of the docs extra's packages (django-static-mathjax installs the package ``mathjax``)
     "docs": ("sphinx", "myst_nb", "sphinx_book_theme", "numpydoc", "sphinx_copybutton", "sphinxcontrib.bibtex",
-             "django_static_mathjax"),
+             "mathjax"),
 }
 #: Output diffs shown per notebook; the other differing cells are only listed.
 MAX_DIFFS = 5
